@@ -77,9 +77,9 @@ namespace liedyn {
 /// displaced volume V [m^3] used for buoyancy and the added mass's m_f = rho V.
 template <typename Scalar>
 struct AirshipHullParameters {
-  Scalar length = Scalar(0);
-  Scalar diameter = Scalar(0);
-  Scalar volume = Scalar(0);
+  Scalar length = Scalar(0);    ///< L: hull length [m], >= diameter
+  Scalar diameter = Scalar(0);  ///< D: maximum hull diameter [m], > 0
+  Scalar volume = Scalar(0);    ///< V: displaced volume [m^3], > 0
   /// kNotFinite, or kInvalidArgument unless length >= diameter > 0 and volume > 0.
   Status validate() const noexcept {
     if (!is_finite_scalar(length) || !is_finite_scalar(diameter) || !is_finite_scalar(volume)) {
@@ -92,14 +92,16 @@ struct AirshipHullParameters {
   }
 };
 
-/// Mass properties, with the lifting gas INCLUDED (header comment).
+/// Mass properties, with the lifting gas INCLUDED: `mass` is everything that moves with the
+/// hull (structure, payload, ballast, lifting gas, ballonet air) and J_c includes the gas
+/// (THEORY.md §6.1), so buoyancy is the full displaced-air weight rho(H) V g0 at the CV.
 template <typename Scalar>
 struct AirshipMassParameters {
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Scalar mass = Scalar(0);                   // m [kg], gas included
-  Matrix3 inertia_cm = Matrix3::Identity();  // J_c about the centre of mass, FRD [kg m^2]
-  Vector3 center_of_mass = Vector3::Zero();  // r: CoM seen from the CV, FRD [m]
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;  ///< 3x3 matrix (inertia)
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector (FRD body point)
+  Scalar mass = Scalar(0);                      ///< m [kg], gas included, > 0
+  Matrix3 inertia_cm = Matrix3::Identity();     ///< J_c about the centre of mass, FRD [kg m^2]
+  Vector3 center_of_mass = Vector3::Zero();     ///< r: CoM seen from the CV, FRD [m]
   /// kNotFinite, kInvalidArgument for mass <= 0; J_c is checked when the inertia is built.
   Status validate() const noexcept {
     if (!is_finite_scalar(mass) || !is_finite(inertia_cm) || !is_finite(center_of_mass)) {
@@ -110,17 +112,18 @@ struct AirshipMassParameters {
   }
 };
 
-/// Control surfaces and propellers.
+/// Control surfaces and propellers: the limits that commands and servo positions are clipped
+/// to, the servos' first-order time constant and where the (vectored, paired) thrust acts.
 template <typename Scalar>
 struct AirshipActuatorParameters {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Scalar elevator_limit = Scalar(0);             // |delta_e| <= limit [rad]
-  Scalar rudder_limit = Scalar(0);               // |delta_r| <= limit [rad]
-  Scalar servo_time_constant = Scalar(1);        // T_s [s] of both servos
-  Scalar thrust_max = Scalar(0);                 // T_max [N], both propellers together
-  Scalar tilt_min = Scalar(0);                   // [rad], mu = 0 forward, +pi/2 up
-  Scalar tilt_max = Scalar(0);                   // [rad]
-  Vector3 propeller_position = Vector3::Zero();  // s_p: thrust point seen from the CV, FRD [m]
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;   ///< 3-vector (FRD body point)
+  Scalar elevator_limit = Scalar(0);             ///< |delta_e| <= limit [rad]
+  Scalar rudder_limit = Scalar(0);               ///< |delta_r| <= limit [rad]
+  Scalar servo_time_constant = Scalar(1);        ///< T_s [s] of both servos, > 0
+  Scalar thrust_max = Scalar(0);                 ///< T_max [N], both propellers together
+  Scalar tilt_min = Scalar(0);                   ///< mu_min [rad], mu = 0 forward, +pi/2 up
+  Scalar tilt_max = Scalar(0);                   ///< mu_max [rad], >= tilt_min
+  Vector3 propeller_position = Vector3::Zero();  ///< s_p: thrust point seen from the CV, FRD [m]
   /// kNotFinite, or kInvalidArgument for a negative limit or thrust, T_s <= 0, tilt_min >
   /// tilt_max.
   Status validate() const noexcept {
@@ -141,13 +144,13 @@ struct AirshipActuatorParameters {
 /// Everything an Airship is built from.
 template <typename Scalar>
 struct AirshipParameters {
-  AirshipHullParameters<Scalar> hull;
-  AirshipMassParameters<Scalar> mass;
-  AirshipAeroParameters<Scalar> aero;
-  AirshipActuatorParameters<Scalar> actuators;
-  AtmosphereParameters<Scalar> atmosphere;
-  Scalar origin_altitude = Scalar(0);      // H0: geopotential altitude of the NED origin [m']
-  Scalar added_mass_altitude = Scalar(0);  // geopotential altitude whose density sets I_A [m']
+  AirshipHullParameters<Scalar> hull;           ///< envelope geometry
+  AirshipMassParameters<Scalar> mass;           ///< mass, inertia, centre of mass
+  AirshipAeroParameters<Scalar> aero;           ///< hull and fin aerodynamics
+  AirshipActuatorParameters<Scalar> actuators;  ///< control surfaces and propellers
+  AtmosphereParameters<Scalar> atmosphere;      ///< air density model
+  Scalar origin_altitude = Scalar(0);      ///< H0: geopotential altitude of the NED origin [m']
+  Scalar added_mass_altitude = Scalar(0);  ///< geopotential altitude whose density sets I_A [m']
 
   /// The first failing sub-check; kInvalidArgument for a standard-atmosphere altitude outside
   /// the implemented layers.
@@ -173,7 +176,10 @@ struct AirshipParameters {
   }
 };
 
-/// The mass that makes the airship neutrally buoyant at geopotential altitude H: rho(H) V.
+/// The mass that makes the airship neutrally buoyant at geopotential altitude H [m']:
+/// `mass` = rho(H) V [kg], rho from `p.atmosphere`.
+/// \return the Status of Atmosphere::make() for `p.atmosphere`, or kNotFinite for a non-finite
+///   H or hull volume; `mass` is written only on kOk.
 template <typename Scalar>
 Status neutral_mass(const AirshipParameters<Scalar>& p, const Scalar& H, Scalar& mass) noexcept {
   Atmosphere<Scalar> atm;
@@ -187,34 +193,52 @@ Status neutral_mass(const AirshipParameters<Scalar>& p, const Scalar& H, Scalar&
 /// The commands. Angles in radians; beyond their limits they are clipped.
 template <typename Scalar>
 struct AirshipInput {
-  Scalar elevator = Scalar(0);  // delta_e command, trailing edge down > 0 (nose down)
-  Scalar rudder = Scalar(0);    // delta_r command, trailing edge left > 0 (nose left)
-  Scalar thrust = Scalar(0);    // T [N] of the propeller pair, >= 0
-  Scalar tilt = Scalar(0);      // mu [rad]: 0 forward, +pi/2 up (-z body)
+  Scalar elevator = Scalar(0);  ///< delta_e command [rad], trailing edge down > 0 (nose down)
+  Scalar rudder = Scalar(0);    ///< delta_r command [rad], trailing edge left > 0 (nose left)
+  Scalar thrust = Scalar(0);    ///< T [N] of the propeller pair, clipped to [0, T_max]
+  Scalar tilt = Scalar(0);      ///< mu [rad]: 0 forward, +pi/2 up (-z body), clipped to limits
 };
 
+/// The airship (THEORY.md §6) as a System: an EulerPoincare on SE3 with the body origin at the
+/// centre of volume (CV), world frame NED, body frame FRD, composed with two first-order
+/// control-surface servos.
+///
+/// State StateSpace<SE3, 8>: g = (R_WB, p) the attitude and NED position [m] of the CV, and
+/// x = (xi, delta_e, delta_r) with xi = (omega_B, v_B) the GROUND twist of the CV in body axes
+/// (angular first, [rad/s, m/s]) and the elevator / rudder positions [rad]. Loads: gravity at
+/// the centre of mass, buoyancy rho(H) V g0 at the CV (H = H0 - p_z), Lamb's added mass folded
+/// into the inertia, hull and fin aerodynamics from the air-relative twist
+/// xi_a = (omega, v - R^T w), and the vectored propeller pair. A constant wind is exact; a
+/// varying WindField is sampled at the CV (quasi-steady). Commands beyond their limits are
+/// clipped, never rejected; only non-finite commands fail (check_input()).
+/// \tparam Scalar_ float, double or an autodiff scalar.
+/// \tparam WindT a wind model (models/wind.hpp): ConstantWind or WindField.
 template <typename Scalar_, typename WindT = ConstantWind<Scalar_>>
 class Airship {
  public:
-  using Scalar = Scalar_;
-  using Wind = WindT;
-  using Group = SE3<Scalar>;
-  using Real = RealOf<Scalar>;
-  static constexpr int kServoStates = 2;
-  using Space = StateSpace<Group, Group::dim + kServoStates>;
-  using State = typename Space::State;
-  using Input = AirshipInput<Scalar>;
-  using Element = typename Group::Element;
-  using Tangent = typename Group::Tangent;
-  using Matrix = typename Group::Matrix;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Scalar = Scalar_;                 ///< the scalar type
+  using Wind = WindT;                     ///< the wind model
+  using Group = SE3<Scalar>;              ///< the configuration group, pose of the CV
+  using Real = RealOf<Scalar>;            ///< the underlying real type of Scalar (for constants)
+  static constexpr int kServoStates = 2;  ///< elevator and rudder servo positions
+  using Space = StateSpace<Group, Group::dim + kServoStates>;  ///< (g, x) with x in R^8
+  using State = typename Space::State;          ///< (g, x), x = (xi, delta_e, delta_r)
+  using Input = AirshipInput<Scalar>;           ///< the commands
+  using Element = typename Group::Element;      ///< pose (R_WB, p) of the CV, NED [m]
+  using Tangent = typename Group::Tangent;      ///< twist or wrench, angular first, body axes
+  using Matrix = typename Group::Matrix;        ///< 6x6 (inertia, Ad, ad)
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector
+  /// Gravity at the centre of mass plus buoyancy at the CV.
   using Potential = PotentialSum<Group, UniformGravity<Group>, AtmosphericBuoyancy<Scalar>>;
+  /// The Euler-Poincare mechanics with I_RB + I_A; viscous loads and thrust are added as extra.
   using Mechanics = EulerPoincare<Group, Inertia<Group>, Potential, NoForces<Group>>;
-  using Params = AirshipParameters<Scalar>;
-  /// Indices into the vector part x of the state.
+  using Params = AirshipParameters<Scalar>;  ///< the build parameters
+  /// Index of the elevator position delta_e in the vector part x of the state.
   static constexpr int kElevatorIndex = Group::dim;
-  static constexpr int kRudderIndex = Group::dim + 1;
+  static constexpr int kRudderIndex = Group::dim + 1;  ///< index of delta_r in x
 
+  /// An airship with default-constructed parts holding the given wind, only a placeholder:
+  /// build a usable one with make().
   explicit Airship(const WindT& wind = WindT()) noexcept : wind_(wind) {}
 
   /// Builds the airship; the first failing Status of the parameters, the wind, the inertia or
@@ -259,7 +283,9 @@ class Airship {
   static Status make(const Params& p, Airship& out) noexcept { return make(p, WindT(), out); }
 
   // ---- the System ----
-  /// (xi, xi', delta_e', delta_r') at state y, commands u, time t (header comment).
+  /// The state derivative at state y, commands u, time t [s]: the group part xi (g' = g hat(xi))
+  /// and the vector part (xi', delta_e', delta_r'). Infallible; non-finite inputs give a
+  /// non-finite result, which the integrators report.
   typename Space::Tangent derivative(const State& y, const Input& u, Scalar t) const noexcept {
     return derivative_with_propulsion(y, u, propulsion_wrench(u), t);
   }
@@ -284,7 +310,8 @@ class Airship {
     x_dot(kRudderIndex) = (clip(u.rudder, params_.actuators.rudder_limit) - y.x(kRudderIndex)) / Ts;
     return Space::join(xi, x_dot);
   }
-  /// kNotFinite for a non-finite command (limits are applied by clipping, not rejected).
+  /// kNotFinite for a non-finite command, else kOk (limits are applied by clipping, not
+  /// rejected).
   Status check_input(const Input& u) const noexcept {
     if (!is_finite_scalar(u.elevator) || !is_finite_scalar(u.rudder) ||
         !is_finite_scalar(u.thrust) || !is_finite_scalar(u.tilt)) {
@@ -311,8 +338,9 @@ class Airship {
   }
 
   // ---- the pieces (public so that tests and controllers can use them) ----
-  /// b: the viscous aerodynamic wrench at air-relative twist xi_a, with the density at g's
-  /// altitude and the surface deflections clipped to their limits.
+  /// b: the viscous aerodynamic wrench (torque first, body axes, [N m, N]) at air-relative
+  /// twist xi_a, with the density at g's altitude and the surface deflections [rad] clipped to
+  /// their limits.
   Tangent aerodynamic_wrench(const Element& g,
                              const Tangent& xi_a,
                              const Scalar& elevator_pos,
@@ -321,7 +349,8 @@ class Airship {
                         clip(elevator_pos, params_.actuators.elevator_limit),
                         clip(rudder_pos, params_.actuators.rudder_limit));
   }
-  /// f(u): the propeller wrench (thrust and tilt clipped to their limits).
+  /// f(u): the propeller wrench (torque first, body axes, [N m, N]): force T (cos mu, 0, -sin mu)
+  /// at s_p, with thrust and tilt clipped to their limits.
   Tangent propulsion_wrench(const Input& u) const noexcept {
     using std::cos;
     using std::sin;
@@ -336,19 +365,19 @@ class Airship {
     Group::linear(w) = F;
     return w;
   }
-  /// xi_a = (omega, v - R^T w(p, t)).
+  /// The air-relative twist xi_a = (omega, v - R^T w(p, t)) [rad/s, m/s], body axes.
   Tangent air_twist(const State& y, const Scalar& t) const noexcept {
     Tangent xi_a = twist(y);
     xi_a.template tail<3>() -= y.g.R.transpose() * wind_(y.g.p, t);
     return xi_a;
   }
-  /// |v_a| [m/s].
+  /// The airspeed |v_a| [m/s] at time t [s].
   Scalar airspeed(const State& y, const Scalar& t) const noexcept {
     return air_twist(y, t).template tail<3>().norm();
   }
   /// H = H0 - p_z, the geopotential altitude of the CV [m'].
   Scalar altitude(const State& y) const noexcept { return buoyancy().altitude(y.g); }
-  /// rho(H) [kg/m^3].
+  /// The air density rho(H) at the CV [kg/m^3].
   Scalar air_density(const State& y) const noexcept { return buoyancy().density(y.g); }
 
   /// K = 1/2 xi_a^T I xi_a [J] (air-mass frame).
@@ -356,7 +385,7 @@ class Airship {
     const Tangent xi_a = air_twist(y, t);
     return Scalar(0.5) * xi_a.dot(mechanics_.inertia().apply(xi_a));
   }
-  /// Pi(g) [J].
+  /// The potential energy Pi(g) [J] of gravity and buoyancy.
   Scalar potential_energy(const State& y) const noexcept {
     return mechanics_.potential().energy(y.g);
   }
@@ -377,15 +406,21 @@ class Airship {
     x(kRudderIndex) = rudder_pos;
     return State{g, x};
   }
+  /// The state (g, xi) with both servos at 0.
   static State make_state(const Element& g, const Tangent& xi) noexcept {
     return make_state(g, xi, Scalar(0), Scalar(0));
   }
+  /// The ground twist xi = (omega_B, v_B) of the CV in body axes [rad/s, m/s].
   static Tangent twist(const State& y) noexcept { return y.x.template head<Group::dim>(); }
+  /// The elevator servo position delta_e [rad] (not clipped).
   static Scalar elevator(const State& y) noexcept { return y.x(kElevatorIndex); }
+  /// The rudder servo position delta_r [rad] (not clipped).
   static Scalar rudder(const State& y) noexcept { return y.x(kRudderIndex); }
 
   // ---- parts ----
+  /// The parameters it was built from.
   const Params& parameters() const noexcept { return params_; }
+  /// The Euler-Poincare mechanics (inertia I_RB + I_A and the potential).
   const Mechanics& mechanics() const noexcept { return mechanics_; }
   /// I_RB + I_A.
   const Inertia<Group>& inertia() const noexcept { return mechanics_.inertia(); }
@@ -393,15 +428,21 @@ class Airship {
   const Matrix& rigid_body_inertia_matrix() const noexcept { return rigid_; }
   /// I_A about the CV.
   const Matrix& added_mass() const noexcept { return added_; }
+  /// The hull and fin aerodynamics.
   const AirshipAerodynamics<Scalar>& aerodynamics() const noexcept { return aero_; }
+  /// The buoyancy potential (density at the CV's altitude).
   const AtmosphericBuoyancy<Scalar>& buoyancy() const noexcept {
     return mechanics_.potential().template term<1>();
   }
+  /// The gravity potential (m g0 at the centre of mass).
   const UniformGravity<Group>& gravity() const noexcept {
     return mechanics_.potential().template term<0>();
   }
+  /// The atmosphere model.
   const Atmosphere<Scalar>& atmosphere() const noexcept { return buoyancy().atmosphere(); }
+  /// The wind model.
   const WindT& wind() const noexcept { return wind_; }
+  /// The wind model, mutable (e.g. to change a ConstantWind between steps; not re-validated).
   WindT& wind() noexcept { return wind_; }
 
  private:
