@@ -46,20 +46,24 @@
 namespace liedyn {
 
 /// The airship driven by a free propeller force (body axes, at the propeller point, no limits):
-/// the System the trim solver iterates on.
+/// the System the trim solver iterates on. It holds a reference: `ship` must outlive it.
+/// \tparam Ship an Airship.
 template <typename Ship>
 class AirshipForceInput {
  public:
-  using Scalar = typename Ship::Scalar;
-  using Space = typename Ship::Space;
-  using State = typename Space::State;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Scalar = typename Ship::Scalar;         ///< the scalar type
+  using Space = typename Ship::Space;           ///< the airship's state space
+  using State = typename Space::State;          ///< the airship's state
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector
+  /// The commands: the servo commands and the propeller force in place of (thrust, tilt).
   struct Input {
-    Scalar elevator = Scalar(0);
-    Scalar rudder = Scalar(0);
-    Vector3 force = Vector3::Zero();
+    Scalar elevator = Scalar(0);      ///< delta_e command [rad] (clipped by the airship)
+    Scalar rudder = Scalar(0);        ///< delta_r command [rad] (clipped by the airship)
+    Vector3 force = Vector3::Zero();  ///< propeller force at s_p, FRD body axes [N], unlimited
   };
+  /// Drives `ship` (kept by reference).
   explicit AirshipForceInput(const Ship& ship) noexcept : ship_(ship) {}
+  /// Airship::derivative_with_propulsion() with the wrench (s_p x force, force).
   typename Space::Tangent derivative(const State& y, const Input& u, Scalar t) const noexcept {
     typename Ship::Input c;
     c.elevator = u.elevator;
@@ -70,11 +74,13 @@ class AirshipForceInput {
     Ship::Group::linear(w) = u.force;
     return ship_.derivative_with_propulsion(y, c, w, t);
   }
+  /// kNotFinite for a non-finite command or force, else kOk.
   Status check_input(const Input& u) const noexcept {
     return is_finite_scalar(u.elevator) && is_finite_scalar(u.rudder) && is_finite(u.force)
                ? Status::kOk
                : Status::kNotFinite;
   }
+  /// The driven airship.
   const Ship& ship() const noexcept { return ship_; }
 
  private:
@@ -84,14 +90,18 @@ class AirshipForceInput {
 /// What to trim for.
 template <typename Scalar>
 struct AirshipTrimRequest {
-  enum class Mode : std::uint8_t { kPitchFree, kElevatorFree };
-  Mode mode = Mode::kPitchFree;
-  Scalar airspeed = Scalar(0);  // U [m/s] >= 0 (0: hover)
-  Scalar altitude = Scalar(0);  // geopotential altitude of the CV [m']
-  Scalar heading = Scalar(0);   // psi [rad]
-  Scalar elevator = Scalar(0);  // kPitchFree: the held elevator [rad]
-  Scalar pitch = Scalar(0);     // kElevatorFree: the held pitch [rad]
-  Scalar time = Scalar(0);      // t at which the wind is sampled
+  /// Which of pitch and elevator is solved for (the other is held).
+  enum class Mode : std::uint8_t {
+    kPitchFree,     ///< unknowns (F_x, F_z, theta); elevator held at `elevator`
+    kElevatorFree   ///< unknowns (F_x, F_z, delta_e); pitch held at `pitch`
+  };
+  Mode mode = Mode::kPitchFree;  ///< which unknown is free
+  Scalar airspeed = Scalar(0);   ///< U [m/s] >= 0 (0: hover)
+  Scalar altitude = Scalar(0);   ///< geopotential altitude of the CV [m']
+  Scalar heading = Scalar(0);    ///< psi [rad]
+  Scalar elevator = Scalar(0);   ///< kPitchFree: the held elevator [rad]
+  Scalar pitch = Scalar(0);      ///< kElevatorFree: the held pitch [rad]
+  Scalar time = Scalar(0);       ///< t [s] at which the wind is sampled
   /// kNotFinite, kInvalidArgument for a negative airspeed or an unknown mode.
   Status validate() const noexcept {
     const Scalar v[] = {airspeed, altitude, heading, elevator, pitch, time};
@@ -104,31 +114,41 @@ struct AirshipTrimRequest {
   }
 };
 
-/// A trimmed operating point.
+/// A trimmed operating point, written by AirshipLevelFlight::result().
 template <typename Scalar, typename WindT = ConstantWind<Scalar>>
 struct AirshipTrim {
-  using Ship = Airship<Scalar, WindT>;
-  typename Ship::State state;  // the steady state (its g moves at the steady ground velocity)
-  typename Ship::Input input;  // the trim commands
-  Scalar pitch;                // theta [rad]
-  Scalar thrust;               // T [N]
-  Scalar tilt;                 // mu [rad]
-  Scalar elevator;             // delta_e [rad]
+  using Ship = Airship<Scalar, WindT>;  ///< the trimmed airship type
+  typename Ship::State state;  ///< the steady state (its g moves at the steady ground velocity)
+  typename Ship::Input input;  ///< the trim commands (within the actuator limits)
+  Scalar pitch;                ///< theta [rad]
+  Scalar thrust;               ///< T [N]
+  Scalar tilt;                 ///< mu [rad]
+  Scalar elevator;             ///< delta_e [rad]
 };
 
+/// Steady level flight (or hover, airspeed 0) of an Airship as a TrimMap for trim() of
+/// analysis/trim.hpp.
+///
+/// Unknowns z = (F_x, F_z, theta) in kPitchFree mode or (F_x, F_z, delta_e) in kElevatorFree
+/// mode, (F_x, F_z) the body-axis propeller force [N] (F_y = 0), theta the pitch [rad].
+/// Operating point: R_WB = Rz(psi) Ry(theta), the CV at altitude H (p = (0, 0, H0 - H), NED),
+/// air-relative velocity (U cos psi, U sin psi, 0) in NED, ground velocity that plus the wind,
+/// omega = 0, servos at their commands. Residuals: (u', w', q') of the twist rate. result()
+/// converts the force to thrust and tilt and returns kNoSolution if no trim exists within the
+/// actuator limits or for a laterally asymmetric ship. Holds a reference: `ship` must outlive it.
 template <typename Scalar, typename WindT = ConstantWind<Scalar>>
 class AirshipLevelFlight {
  public:
-  using Ship = Airship<Scalar, WindT>;
-  using Driven = AirshipForceInput<Ship>;
-  using Space = typename Ship::Space;
-  using State = typename Space::State;
-  using Input = typename Driven::Input;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using Real = RealOf<Scalar>;
-  using Request = AirshipTrimRequest<Scalar>;
-  static constexpr int kUnknowns = 3;
-  static constexpr int kResiduals = 3;
+  using Ship = Airship<Scalar, WindT>;          ///< the airship type
+  using Driven = AirshipForceInput<Ship>;       ///< the System trim() iterates on
+  using Space = typename Ship::Space;           ///< the airship's state space
+  using State = typename Space::State;          ///< the airship's state
+  using Input = typename Driven::Input;         ///< (elevator, rudder, propeller force)
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< the unknowns z, or a residual
+  using Real = RealOf<Scalar>;                  ///< the underlying real type of Scalar
+  using Request = AirshipTrimRequest<Scalar>;   ///< what to trim for
+  static constexpr int kUnknowns = 3;           ///< size of z
+  static constexpr int kResiduals = 3;          ///< size of residual()
 
   /// `ship` must outlive this object. An invalid request makes every point() fail with its
   /// Status (validate it first to find out early).
@@ -137,6 +157,7 @@ class AirshipLevelFlight {
 
   /// The System to hand to trim().
   const Driven& system() const noexcept { return driven_; }
+  /// The trim request.
   const Request& request() const noexcept { return request_; }
 
   /// A residual tolerance fit for the accelerations: 1024 eps g0 (2.2e-12 m/s^2 in double).
@@ -158,7 +179,9 @@ class AirshipLevelFlight {
                    request_.mode == Request::Mode::kPitchFree ? Scalar(0) : request_.elevator);
   }
 
-  /// The operating point of z (header comment).
+  /// The operating point (state y, commands u) of unknowns z (see the class comment).
+  /// \return request().validate()'s failure, kNotFinite for a non-finite z, else kOk; y and u
+  ///   are written only on kOk.
   Status point(const Vector3& z, State& y, Input& u) const noexcept {
     using std::cos;
     using std::sin;
@@ -183,7 +206,8 @@ class AirshipLevelFlight {
     u.force = Vector3(z(0), Scalar(0), z(1));
     return Status::kOk;
   }
-  /// (u', w', q') of the twist rate in f.
+  /// The residuals (u', w', q') [m/s^2, m/s^2, rad/s^2]: the body-axis rates of the twist
+  /// taken from the state derivative f (y and u unused).
   Vector3 residual(const State& /*y*/,
                    const Input& /*u*/,
                    const typename Space::Tangent& f) const noexcept {
@@ -191,7 +215,10 @@ class AirshipLevelFlight {
     return Vector3(f(o + 3), f(o + 5), f(o + 1));
   }
 
-  /// The trim commands and state of a solution z; kNoSolution when they exceed the limits.
+  /// The trim commands and state of a solution z: thrust T = |F|, tilt mu = atan2(-F_z, F_x).
+  /// \return the Status of point(); kNoSolution when T > T_max, mu outside [mu_min, mu_max]
+  ///   (for T > 0), |delta_e| > its limit, or the lateral rates do not vanish (asymmetric
+  ///   ship); `out` is written only on kOk.
   Status result(const Vector3& z, AirshipTrim<Scalar, WindT>& out) const noexcept {
     using std::atan2;
     using std::sqrt;
