@@ -1,16 +1,18 @@
-// liedyn/lie/so3.hpp: SO(3) as rotation matrices R_AB (p_A = R_AB * p_B).
-// Storage: Element = Eigen 3x3 matrix. Tangent: rotation vector w [rad] in body (right) axes.
-// Conventions (THEORY.md §0, INTEGRATORS.md §6):
-//   hat(w) * v == w.cross(v);  kinematics R' = R hat(w)  (w = omega_B, body rates);
-//   exp(w) = I + A W + B W^2 (Rodrigues), log total with angle in [0, pi];
-//   right Jacobian:  exp(w + d) ~ exp(w) exp(Jr(w) d)      [Sola18, Eq. 143]
-//   left Jacobian:   exp(w + d) ~ exp(Jl(w) d) exp(w)      [Sola18, Eq. 145], Jl(w) = Jr(-w) = Jr^T
-//   Jr = I - B W + C W^2, Jr^-1 = I + W/2 + D W^2 (Barfoot17 §7.1.3; Sola18 Eqs. 143-146);
-//   Ad_R = R, ad_w = hat(w), coad_w = ad_w^T = -hat(w) (so coad_w mu = mu x w).
-// Each coefficient switches to its series at its own angle (lie/coefficients.hpp).
-// log near pi takes the axis from the symmetric part (never from a vanishing sin).
-// Sources: [Sola18] Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
-//   robotics", arXiv:1812.01537v4. [Barfoot17] T. Barfoot, "State Estimation for Robotics", 2017.
+/// \file
+/// liedyn/lie/so3.hpp: SO(3) as rotation matrices R_AB (p_A = R_AB * p_B).
+/// Storage: Element = Eigen 3x3 matrix. Tangent: rotation vector w [rad] in body (right) axes.
+/// Conventions (THEORY.md §0, INTEGRATORS.md §6):
+///   hat(w) * v == w.cross(v);  kinematics R' = R hat(w)  (w = omega_B, body rates);
+///   exp(w) = I + A W + B W^2 (Rodrigues), log total with angle in [0, pi];
+///   right Jacobian:  exp(w + d) ~ exp(w) exp(Jr(w) d)      [Sola18, Eq. 143]
+///   left Jacobian:   exp(w + d) ~ exp(Jl(w) d) exp(w)      [Sola18, Eq. 145],
+///   Jl(w) = Jr(-w) = Jr^T
+///   Jr = I - B W + C W^2, Jr^-1 = I + W/2 + D W^2 (Barfoot17 §7.1.3; Sola18 Eqs. 143-146);
+///   Ad_R = R, ad_w = hat(w), coad_w = ad_w^T = -hat(w) (so coad_w mu = mu x w).
+/// Each coefficient switches to its series at its own angle (lie/coefficients.hpp).
+/// log near pi takes the axis from the symmetric part (never from a vanishing sin).
+/// Sources: [Sola18] Sola, Deray, Atchuthan, "A micro Lie theory for state estimation in
+///   robotics", arXiv:1812.01537v4. [Barfoot17] T. Barfoot, "State Estimation for Robotics", 2017.
 #pragma once
 
 #include <cmath>
@@ -26,17 +28,34 @@
 
 namespace liedyn {
 
+/// The rotation group SO(3) as a traits struct: every operation is a static, noexcept,
+/// allocation-free function, templated on the scalar (float, double, or an autodiff scalar
+/// such as Eigen::AutoDiffScalar).
+///
+/// Storage: an Element is a 3x3 rotation matrix R_AB (B's orientation in A, p_A = R_AB p_B);
+/// a Tangent is a rotation vector [rad] or a body angular rate omega_B [rad/s], in body (right)
+/// axes, with the kinematics R' = R hat(omega_B).
+/// Jacobians: the right (body) Jacobian satisfies exp(w + d) ~ exp(w) exp(Jr(w) d), the left
+/// one exp(w + d) ~ exp(Jl(w) d) exp(w), with Jl(w) = Jr(-w) = Jr(w)^T.
+/// Error behaviour: nothing fails and nothing is checked. An Element is assumed to be a
+/// rotation (test it with is_valid()); a non-finite argument is not detected and propagates.
 template <typename Scalar_>  // float, double, or a scalar like Eigen::AutoDiffScalar
 struct SO3 {
-  using Scalar = Scalar_;
-  using Real = RealOf<Scalar>;
-  static constexpr int dim = 3;
+  using Scalar = Scalar_;  ///< The scalar type (float, double or an autodiff scalar).
+  using Real = RealOf<Scalar>;  ///< The underlying real type (tolerances): RealOf<Scalar>.
+  static constexpr int dim = 3;  ///< Dimension of the group (the size of a Tangent).
+  /// A rotation matrix R_AB: B's orientation in A (p_A = R_AB p_B).
   using Element = Eigen::Matrix<Scalar, 3, 3>;  // R_AB
+  /// A rotation vector [rad] or a body angular rate omega_B [rad/s], in body axes.
   using Tangent = Eigen::Matrix<Scalar, 3, 1>;  // rotation vector / body rate [rad, rad/s]
+  /// An element hat(w) of the Lie algebra so(3): a 3x3 skew-symmetric matrix.
   using Algebra = Eigen::Matrix<Scalar, 3, 3>;  // hat(w)
+  /// A 3x3 operator on Tangent: Ad, ad, coad and the Jacobians.
   using Matrix = Eigen::Matrix<Scalar, 3, 3>;   // Ad, ad, Jacobians
+  /// A vector of R^3 that the group acts on (act()).
   using Point = Eigen::Matrix<Scalar, 3, 1>;    // what the group acts on
 
+  /// The identity rotation I.
   static Element identity() noexcept { return Element::Identity(); }
   /// a b (R_AC = R_AB R_BC).
   static Element compose(const Element& a, const Element& b) noexcept { return a * b; }
@@ -63,7 +82,9 @@ struct SO3 {
                    Scalar(0.5) * (W(1, 0) - W(0, 1)));
   }
 
-  /// exp(hat(w)) = I + A W + B W^2, with W^2 = w w^T - t^2 I.
+  /// exp(hat(w)) = I + A W + B W^2 (Rodrigues), with W = hat(w), t = |w| and
+  /// W^2 = w w^T - t^2 I. Any w (the angle is not wrapped); below each coefficient's switch
+  /// angle its series is used, so w = 0 needs no sqrt or trigonometry.
   static Element exp(const Tangent& w) noexcept {
     const lie_detail::AngleFunctions<Scalar> f(w.squaredNorm());
     return exp_with(w, f.A(), f.B());
@@ -72,6 +93,7 @@ struct SO3 {
   /// The rotation vector of R, angle in [0, pi] (at pi either sign is returned).
   /// Angle from atan2(|s_v|, c) with s_v = vee(R - R^T)/2, c = (tr R - 1)/2; for c < 0 the
   /// axis comes from the symmetric part (R + R^T)/2 - c I = (1 - c) a a^T (INTEGRATORS.md §6).
+  /// R must be a rotation (not checked; see is_valid()).
   static Tangent log(const Element& R) noexcept {
     using std::atan2;
     using std::sqrt;
@@ -98,32 +120,38 @@ struct SO3 {
     return t * a;
   }
 
+  /// The adjoint matrix Ad_R = R: Ad_R w = vee(R hat(w) R^T), a body rate expressed in A.
   static Matrix Ad(const Element& g) noexcept { return g; }
+  /// The algebra's adjoint ad_w = hat(w): ad_w eta = [w, eta] = w x eta.
   static Matrix ad(const Tangent& w) noexcept { return hat(w); }
   /// ad_w^T, the matrix of ad*_w: coad(w) mu = mu x w.
   static Matrix coad(const Tangent& w) noexcept { return -hat(w); }
   /// coad(w) mu = ad*_w mu = mu x w, without forming the matrix.
   static Tangent coad_apply(const Tangent& w, const Tangent& mu) noexcept { return mu.cross(w); }
 
-  /// Jr(w) = I - B W + C W^2.
+  /// The right (body) Jacobian Jr(w) = I - B W + C W^2: exp(w + d) ~ exp(w) exp(Jr(w) d)
+  /// to first order in d. Source: Sola18, Eq. 143.
   static Matrix right_jacobian(const Tangent& w) noexcept { return jacobian(w, Scalar(-1)); }
-  /// Jl(w) = I + B W + C W^2 = Jr(-w).
+  /// The left Jacobian Jl(w) = I + B W + C W^2 = Jr(-w): exp(w + d) ~ exp(Jl(w) d) exp(w).
   static Matrix left_jacobian(const Tangent& w) noexcept { return jacobian(w, Scalar(1)); }
-  /// Jr(w)^-1 = I + W/2 + D W^2.
+  /// Jr(w)^-1 = I + W/2 + D W^2. Not finite at |w| = 2 pi k (k >= 1), where Jr is singular;
+  /// finite on the range |w| <= pi of log().
   static Matrix right_jacobian_inverse(const Tangent& w) noexcept {
     return jacobian_inverse(w, Scalar(1));
   }
-  /// Jl(w)^-1 = I - W/2 + D W^2.
+  /// Jl(w)^-1 = I - W/2 + D W^2 = Jr(-w)^-1 (not finite at |w| = 2 pi k, as Jr^-1).
   static Matrix left_jacobian_inverse(const Tangent& w) noexcept {
     return jacobian_inverse(w, Scalar(-1));
   }
 
-  /// a exp(t log(a^-1 b)): t = 0 gives a, t = 1 gives b.
+  /// a exp(t log(a^-1 b)): t = 0 gives a, t = 1 gives b, along the shorter geodesic (the
+  /// angle of log is in [0, pi]); t outside [0, 1] extrapolates.
   static Element interpolate(const Element& a, const Element& b, const Scalar& t) noexcept {
     return a * exp(t * log(a.transpose() * b));
   }
 
-  /// The rotation nearest to `near` in the Frobenius norm (U diag(1,1,det(U V^T)) V^T).
+  /// The rotation nearest to `near` in the Frobenius norm (U diag(1,1,det(U V^T)) V^T), by an
+  /// SVD of any 3x3 matrix (for a rank-deficient one, one of its nearest rotations).
   static Element project(const Element& near) noexcept {
     const Eigen::JacobiSVD<Element> svd(near, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Element U = svd.matrixU();
@@ -132,14 +160,15 @@ struct SO3 {
     return U * V.transpose();
   }
 
-  /// True when R is finite, max |R^T R - I| <= tol and det R > 0.
+  /// True when R is finite, max |R^T R - I| <= tol (entrywise) and det R > 0.
+  /// tol is absolute, e.g. Tolerance<Scalar>::kOnGroup.
   static bool is_valid(const Element& R, const Real& tol) noexcept {
     if (!is_finite(R)) return false;
     const Matrix defect = R.transpose() * R - Matrix::Identity();
     return defect.cwiseAbs().maxCoeff() <= tol && R.determinant() > Scalar(0);
   }
 
-  /// R as a 3x3 matrix.
+  /// R as a 3x3 matrix (R itself: the matrix representation of Group-generic code).
   static Algebra to_matrix(const Element& g) noexcept { return g; }
 
   /// R hat(w): the velocity of R in the embedding R^(3x3) (used by RK4).
@@ -156,7 +185,8 @@ struct SO3 {
     return g + h * d;
   }
 
-  /// I + A W + B W^2 from precomputed coefficients (shared with SE3::exp).
+  /// I + A W + B W^2 from precomputed coefficients (shared with SE3::exp). A and B must be the
+  /// coefficients A(|w|), B(|w|) of lie/coefficients.hpp, or the result is not a rotation.
   static Element exp_with(const Tangent& w, const Scalar& A, const Scalar& B) noexcept {
     Element R = B * (w * w.transpose());
     const Scalar diag = Scalar(1) - B * w.squaredNorm();
