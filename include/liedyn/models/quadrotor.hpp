@@ -43,16 +43,16 @@ namespace liedyn {
 
 /// What the vehicle's input drives.
 enum class Actuation : std::uint8_t {
-  kRotorSpeed,   // commanded rotor speeds through first-order motors (motor state)
-  kRotorThrust,  // rotor thrusts directly (no motor state)
+  kRotorSpeed,   ///< commanded rotor speeds through first-order motors (motor state)
+  kRotorThrust,  ///< rotor thrusts directly (no motor state)
 };
 
 /// Per-rotor thrust limits of a thrust-level vehicle [N]; infinities allowed (an ideal
 /// vehicle, as in Lee et al. 2010, whose thrusts may take either sign).
 template <typename Scalar>
 struct ThrustLimits {
-  Scalar min = -Scalar(Eigen::NumTraits<Scalar>::infinity());
-  Scalar max = Scalar(Eigen::NumTraits<Scalar>::infinity());
+  Scalar min = -Scalar(Eigen::NumTraits<Scalar>::infinity());  ///< lowest rotor thrust [N]
+  Scalar max = Scalar(Eigen::NumTraits<Scalar>::infinity());   ///< highest rotor thrust [N]
   /// kNotFinite for a NaN, kInvalidArgument unless min < max.
   Status validate() const noexcept {
     if (is_nan(min) || is_nan(max)) return Status::kNotFinite;
@@ -64,6 +64,7 @@ struct ThrustLimits {
     const Scalar inf = Scalar(Eigen::NumTraits<Scalar>::infinity());
     return !(x <= inf && x >= -inf);
   }
+  /// The thrust T [N] clamped to [min, max].
   Scalar clamp(const Scalar& T) const noexcept {
     if (T > max) return max;
     if (T < min) return min;
@@ -71,13 +72,18 @@ struct ThrustLimits {
   }
 };
 
+/// Everything a Quadrotor is built from: mass properties about the centre of mass (FRD body
+/// axes), the N rotors, the actuator (motors or thrust limits), drag and gravity (NED, +e3).
+/// \tparam A what the input drives (Actuation).
+/// \tparam N the number of rotors.
 template <typename Scalar, Actuation A = Actuation::kRotorSpeed, int N = 4>
 struct QuadrotorParams {
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;  ///< 3x3 matrix (inertia)
+  /// MotorParams for kRotorSpeed, ThrustLimits for kRotorThrust.
   using ActuatorParams =
       std::conditional_t<A == Actuation::kRotorSpeed, MotorParams<Scalar>, ThrustLimits<Scalar>>;
-  static constexpr Actuation kActuation = A;
-  static constexpr int kRotors = N;
+  static constexpr Actuation kActuation = A;  ///< what the input drives
+  static constexpr int kRotors = N;           ///< the number of rotors
 
   /// Total mass [kg] (airframe and rotors).
   Scalar mass = Scalar(0);
@@ -89,8 +95,8 @@ struct QuadrotorParams {
   ActuatorParams actuator{};
   /// One rotor's inertia about its spin axis [kg m^2] (0: no spin-momentum torque).
   Scalar rotor_inertia = Scalar(0);
-  RotorDragParams<Scalar> rotor_drag{};
-  BodyDragParams<Scalar> body_drag{};
+  RotorDragParams<Scalar> rotor_drag{};  ///< rotor (induced) drag; zero by default
+  BodyDragParams<Scalar> body_drag{};    ///< airframe drag; zero by default
   /// Gravity [m/s^2], acting along +e3 (NED).
   Scalar gravity = Scalar(kStandardGravity<Scalar>);
 
@@ -135,29 +141,45 @@ void rotor_thrust_bounds(const QuadrotorParams<Scalar, A, N>& p,
 /// An IMU sample: specific force (non-gravitational force / m) and angular rate, body axes.
 template <typename Scalar>
 struct ImuSample {
-  Eigen::Matrix<Scalar, 3, 1> specific_force;  // [m/s^2]; (0, 0, -g) in hover
-  Eigen::Matrix<Scalar, 3, 1> angular_rate;    // [rad/s]
+  Eigen::Matrix<Scalar, 3, 1> specific_force;  ///< FRD [m/s^2]; (0, 0, -g) in hover
+  Eigen::Matrix<Scalar, 3, 1> angular_rate;    ///< omega_B, FRD [rad/s]
 };
 
+/// The quadrotor (THEORY.md §5) as a System: EulerPoincare on SE(3) with the body origin at
+/// the centre of mass, world frame NED (gravity +g e3), body frame FRD, plus the motor states.
+///
+/// State StateSpace<SE3, 6 + kMotorStates>: g = (R_WB, p) with p the NED position [m], and
+/// x = (xi, W_1..W_N) with xi = (omega_B, v_B) the body twist (angular first, [rad/s, m/s])
+/// and, for kRotorSpeed only, the rotor speeds W_i [rad/s]. Loads (models/quadrotor_loads.hpp):
+/// rotor thrust T_i = k_f W_i |W_i| and yaw reaction, rotor drag, body drag, rotor spin
+/// momentum, wind. The input is the commanded rotor speeds [rad/s] (through first-order motors,
+/// models/motor.hpp) or, for kRotorThrust, the rotor thrusts [N] clamped to ThrustLimits.
+/// Out-of-limit commands are clamped, never rejected; only non-finite ones fail (check_input()).
+/// \tparam Scalar_ float, double or an autodiff scalar.
+/// \tparam A what the input drives (Actuation).
+/// \tparam WindT a wind model (models/wind.hpp).
+/// \tparam N the number of rotors.
 template <typename Scalar_, Actuation A = Actuation::kRotorSpeed,
           typename WindT = ConstantWind<Scalar_>, int N = 4>
 class Quadrotor {
  public:
-  using Scalar = Scalar_;
-  using Group = SE3<Scalar>;
-  using Params = QuadrotorParams<Scalar, A, N>;
-  static constexpr Actuation kActuation = A;
-  static constexpr int kRotors = N;
+  using Scalar = Scalar_;                        ///< the scalar type
+  using Group = SE3<Scalar>;                     ///< the configuration group
+  using Params = QuadrotorParams<Scalar, A, N>;  ///< the build parameters
+  static constexpr Actuation kActuation = A;     ///< what the input drives
+  static constexpr int kRotors = N;              ///< the number of rotors
+  /// Rotor speeds in the state: N for kRotorSpeed, 0 for kRotorThrust.
   static constexpr int kMotorStates = A == Actuation::kRotorSpeed ? N : 0;
-  using Space = StateSpace<Group, 6 + kMotorStates>;
-  using State = typename Space::State;
-  using Tangent = typename Group::Tangent;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  using RotorVector = Eigen::Matrix<Scalar, N, 1>;
+  using Space = StateSpace<Group, 6 + kMotorStates>;  ///< (g, x), x = (xi, W_1..W_N)
+  using State = typename Space::State;                ///< a point (g, x) of Space
+  using Tangent = typename Group::Tangent;            ///< twist (omega_B, v_B), or a wrench
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;        ///< 3-vector
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;        ///< 3x3 matrix
+  using RotorVector = Eigen::Matrix<Scalar, N, 1>;    ///< one value per rotor
   /// Commanded rotor speeds [rad/s] (kRotorSpeed) or rotor thrusts [N] (kRotorThrust).
   using Input = RotorVector;
-  using Loads = QuadrotorLoads<Scalar, N, WindT>;
+  using Loads = QuadrotorLoads<Scalar, N, WindT>;  ///< the non-conservative loads
+  /// The Euler-Poincare mechanics: inertia diag(J, m I3), uniform gravity, the loads.
   using Mechanics = EulerPoincare<Group, Inertia<Group>, UniformGravity<Group>, Loads>;
 
   /// An empty vehicle holding `wind`; build a real one with make().
@@ -167,6 +189,7 @@ class Quadrotor {
   /// Validates `p` (and the inertia diag(J, m I3)) and builds the vehicle into `out`, keeping
   /// out's wind (written only on kOk). The form for winds that cannot be assigned (a WindField
   /// of a lambda): construct the vehicle with its wind, then make(p, vehicle).
+  /// \return the first failing Status of p.validate(), the inertia or the gravity, else kOk.
   static Status make(const Params& p, Quadrotor& out) noexcept {
     Status s = p.validate();
     if (!ok(s)) return s;
@@ -183,7 +206,8 @@ class Quadrotor {
     out.mechanics_.forces().set_vehicle(p.rotors, p.rotor_drag, p.body_drag, p.rotor_inertia);
     return Status::kOk;
   }
-  /// The same with the wind `wind` (validated too; WindT must be copy-assignable).
+  /// The same with the wind `wind` (validated too; WindT must be copy-assignable); `out` is
+  /// written only on kOk.
   static Status make(const Params& p, const WindT& wind, Quadrotor& out) noexcept {
     const Status s = wind.validate();
     if (!ok(s)) return s;
@@ -195,7 +219,8 @@ class Quadrotor {
   }
 
   // ---- the System ----
-  /// (xi, xi', W'): group part the body twist, then the twist rate, then the motor rates.
+  /// (xi, xi', W'): group part the body twist, then the twist rate, then the motor rates, at
+  /// state y, input u and time t [s]. Infallible; non-finite inputs give a non-finite result.
   typename Space::Tangent derivative(const State& y, const Input& u, Scalar t) const noexcept {
     const Tangent xi = twist(y);
     const RotorLoadInput<Scalar, N> loads = load_input(y, u);
@@ -206,13 +231,14 @@ class Quadrotor {
     if constexpr (kMotorStates > 0) k.template tail<kMotorStates>() = loads.speed_rate;
     return k;
   }
-  /// kNotFinite for a non-finite command (commands outside the limits are clamped, not errors).
+  /// kNotFinite for a non-finite command, else kOk (commands outside the limits are clamped,
+  /// not errors).
   Status check_input(const Input& u) const noexcept {
     return u.allFinite() ? Status::kOk : Status::kNotFinite;
   }
 
   // ---- state access ----
-  /// The body twist (omega, v), body axes.
+  /// The body twist (omega_B, v_B) [rad/s, m/s], body FRD axes.
   static Tangent twist(const State& y) noexcept { return y.x.template head<6>(); }
   /// Rotor speeds [rad/s] (zero for a thrust-level vehicle).
   static RotorVector rotor_speeds(const State& y) noexcept {
@@ -289,8 +315,9 @@ class Quadrotor {
   /// thrusts of least norm that give (thrust, moment) = (m g, 0) (the exact solution for a
   /// quad), and the commanded speeds sqrt(T_i / k_f) that hold them (motor state = command).
   /// Writes the state and the input (rotor speeds, or thrusts for a thrust-level vehicle).
-  /// kNoSolution if a trim thrust is outside the actuator's limits (outputs untouched),
-  /// kNearSingular for a rotor layout that cannot produce (thrust, moment).
+  /// kNotFinite for a non-finite p or psi, kNoSolution if a trim thrust is outside the
+  /// actuator's limits, kNearSingular for a rotor layout that cannot produce (thrust, moment)
+  /// (the Status of allocation_pseudo_inverse()); y and u are untouched unless kOk.
   Status hover_trim(const Vector3& p, const Scalar& psi, State& y, Input& u) const noexcept {
     if (!p.allFinite() || !is_finite_scalar(psi)) return Status::kNotFinite;
     using std::sqrt;
@@ -321,9 +348,13 @@ class Quadrotor {
     return Status::kOk;
   }
 
+  /// The parameters it was built from.
   const Params& params() const noexcept { return params_; }
+  /// The Euler-Poincare mechanics (inertia, gravity, loads).
   const Mechanics& mechanics() const noexcept { return mechanics_; }
+  /// The wind model (held by the loads).
   const WindT& wind() const noexcept { return mechanics_.forces().wind(); }
+  /// The wind model, mutable (not re-validated).
   WindT& wind() noexcept { return mechanics_.forces().wind(); }
 
  private:
