@@ -21,19 +21,24 @@
 
 namespace liedyn {
 
+/// A reference for the geometric controller at one instant: the desired position and its
+/// first four time derivatives (NED world frame) and the desired heading direction b1d with its
+/// first two derivatives (Lee, Leok, McClamroch 2010, eq. (12); the controller projects b1d onto
+/// the plane normal to b3d). Defaults: at rest at the origin, heading north.
 template <typename Scalar>
 struct TrajectoryPoint {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Vector3 position = Vector3::Zero();      // x_d [m], NED
-  Vector3 velocity = Vector3::Zero();      // x_d' [m/s]
-  Vector3 acceleration = Vector3::Zero();  // x_d'' [m/s^2]
-  Vector3 jerk = Vector3::Zero();          // x_d''' [m/s^3]
-  Vector3 snap = Vector3::Zero();          // x_d'''' [m/s^4]
-  Vector3 b1 = Vector3::UnitX();           // b1d, the desired heading direction (unit)
-  Vector3 b1_dot = Vector3::Zero();        // b1d'
-  Vector3 b1_ddot = Vector3::Zero();       // b1d''
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, NED
+  Vector3 position = Vector3::Zero();           ///< x_d [m], NED
+  Vector3 velocity = Vector3::Zero();           ///< x_d' [m/s]
+  Vector3 acceleration = Vector3::Zero();       ///< x_d'' [m/s^2]
+  Vector3 jerk = Vector3::Zero();               ///< x_d''' [m/s^3]
+  Vector3 snap = Vector3::Zero();               ///< x_d'''' [m/s^4]
+  Vector3 b1 = Vector3::UnitX();                ///< b1d, the desired heading direction (unit), NED
+  Vector3 b1_dot = Vector3::Zero();             ///< b1d' [1/s]
+  Vector3 b1_ddot = Vector3::Zero();            ///< b1d'' [1/s^2]
 
-  /// b1d = (cos psi, sin psi, 0) and its derivatives from psi, psi', psi''.
+  /// Sets b1d = (cos psi, sin psi, 0) and its derivatives from psi [rad], psi' [rad/s],
+  /// psi'' [rad/s^2] (NED: psi > 0 turns the nose east).
   void set_yaw(const Scalar& psi, const Scalar& psi_dot = Scalar(0),
                const Scalar& psi_ddot = Scalar(0)) noexcept {
     using std::cos;
@@ -92,16 +97,19 @@ void smoothstep9(const Scalar& u, Scalar (&d)[5]) noexcept {
 }
 }  // namespace trajectory_detail
 
-/// Rest-to-rest move from p0 to p1 [m] starting at t0 [s], lasting T > 0 [s], constant yaw.
+/// Rest-to-rest move from p0 to p1 [m] starting at t0 [s], lasting T > 0 [s], constant yaw,
+/// along the degree-9 polynomial s(u) = 126u^5 - 420u^6 + 540u^7 - 315u^8 + 70u^9, whose
+/// derivatives 1..4 vanish at both ends (so the snap is continuous).
 template <typename Scalar>
 struct SmoothTransfer {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Vector3 start = Vector3::Zero();
-  Vector3 end = Vector3::Zero();
-  Scalar t0 = Scalar(0);
-  Scalar duration = Scalar(1);
-  Scalar yaw = Scalar(0);
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, NED
+  Vector3 start = Vector3::Zero();              ///< p0 [m], NED
+  Vector3 end = Vector3::Zero();                ///< p1 [m], NED
+  Scalar t0 = Scalar(0);                        ///< start time [s]
+  Scalar duration = Scalar(1);  ///< T [s], > 0 (not checked: 0 gives non-finite values)
+  Scalar yaw = Scalar(0);       ///< constant yaw psi [rad]
 
+  /// The reference at time t [s]: at rest at p0 before t0 and at p1 after t0 + T.
   TrajectoryPoint<Scalar> operator()(const Scalar& t) const noexcept {
     Scalar d[5];
     trajectory_detail::smoothstep9((t - t0) / duration, d);
@@ -122,17 +130,20 @@ struct SmoothTransfer {
 /// [m], angular rate omega [rad/s] (period 2 pi / omega), starting at t0 with an amplitude ramp
 /// of ramp_duration [s] (0: no ramp; the path then starts at the centre with velocity
 /// omega (a_x, 2 a_y, 0)). Constant yaw.
+/// The path is p = c + e(t) (a_x sin th, a_y sin 2 th, 0), th = omega (t - t0), with
+/// e(t) = s((t - t0) / ramp_duration) the SmoothTransfer polynomial (e = 0 before t0).
 template <typename Scalar>
 struct FigureEight {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Vector3 center = Vector3::Zero();
-  Scalar a_x = Scalar(1);
-  Scalar a_y = Scalar(0.5);
-  Scalar omega = Scalar(1);
-  Scalar t0 = Scalar(0);
-  Scalar ramp_duration = Scalar(0);
-  Scalar yaw = Scalar(0);
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, NED
+  Vector3 center = Vector3::Zero();             ///< c [m], NED
+  Scalar a_x = Scalar(1);                       ///< north half-width [m]
+  Scalar a_y = Scalar(0.5);                     ///< east half-width [m]
+  Scalar omega = Scalar(1);                     ///< angular rate [rad/s]
+  Scalar t0 = Scalar(0);                        ///< start time [s]
+  Scalar ramp_duration = Scalar(0);             ///< amplitude ramp [s]; 0 or less: no ramp
+  Scalar yaw = Scalar(0);                       ///< constant yaw psi [rad]
 
+  /// The reference at time t [s]: at rest at the centre until t0, then the (ramped) path.
   TrajectoryPoint<Scalar> operator()(const Scalar& t) const noexcept {
     using std::cos;
     using std::sin;
