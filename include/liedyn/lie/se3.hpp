@@ -1,21 +1,23 @@
-// liedyn/lie/se3.hpp: SE(3) as poses X_AB = (R_AB, p_AB), acting as x -> R x + p.
-// Storage: Element {R, p} (homogeneous [[R, p], [0, 1]] via to_matrix).
-// Tangent: twist xi = (omega, v), ANGULAR FIRST (Drake, Featherstone), both in body axes;
-//   v is the velocity of the body origin. Use angular(xi), linear(xi), twist(omega, v); manif,
-//   Sophus and Pinocchio order linear first: convert with to_linear_first / from_linear_first.
-// Conventions (THEORY.md §0, INTEGRATORS.md §6):
-//   hat(xi) = [[hat(w), v], [0, 0]];  kinematics g' = g hat(xi): R' = R hat(w), p' = R v;
-//   X1 X2 = (R1 R2, R1 p2 + p1);  X^-1 = (R^T, -R^T p);
-//   exp(xi) = (exp(w), Jl(w) v) (SO(3) left Jacobian: one sin/cos for R and its V block);
-//   log(R, p) = (phi, Jl(phi)^-1 p), phi = SO3::log(R);
-//   Ad_X = [[R, 0], [hat(p) R, R]];  ad_xi = [[W, 0], [V, W]];  coad_xi = ad_xi^T;
-//   right Jacobian: exp(xi + d) ~ exp(xi) exp(Jr(xi) d), left: exp(xi + d) ~ exp(Jl(xi) d) exp(xi);
-//   Jl(xi) = [[Jl(w), 0], [Q(w, v), Jl(w)]], Jr(xi) = Jl(-xi) = [[Jr(w), 0], [Q(-w, -v), Jr(w)]],
-//   Q(w, v) = V/2 + C (WV + VW + WVW) + Q2 (W^2 V + V W^2 - 3 WVW) + Q3 (WVW^2 + W^2 VW)
-//   [Barfoot17, Eq. 7.86, its Q(rho = v, phi = w), there in the upper-right block of the
-//   translation-first order]; inverses [[J^-1, 0], [-J^-1 Q J^-1, J^-1]].
-// Sources: [Barfoot17] T. Barfoot, "State Estimation for Robotics", CUP 2017, §7.1;
-//   [Sola18] Sola et al., arXiv:1812.01537v4, Appendix D (linear-first there).
+/// \file
+/// liedyn/lie/se3.hpp: SE(3) as poses X_AB = (R_AB, p_AB), acting as x -> R x + p.
+/// Storage: Element {R, p} (homogeneous [[R, p], [0, 1]] via to_matrix).
+/// Tangent: twist xi = (omega, v), ANGULAR FIRST (Drake, Featherstone), both in body axes;
+///   v is the velocity of the body origin. Use angular(xi), linear(xi), twist(omega, v); manif,
+///   Sophus and Pinocchio order linear first: convert with to_linear_first / from_linear_first.
+/// Conventions (THEORY.md §0, INTEGRATORS.md §6):
+///   hat(xi) = [[hat(w), v], [0, 0]];  kinematics g' = g hat(xi): R' = R hat(w), p' = R v;
+///   X1 X2 = (R1 R2, R1 p2 + p1);  X^-1 = (R^T, -R^T p);
+///   exp(xi) = (exp(w), Jl(w) v) (SO(3) left Jacobian: one sin/cos for R and its V block);
+///   log(R, p) = (phi, Jl(phi)^-1 p), phi = SO3::log(R);
+///   Ad_X = [[R, 0], [hat(p) R, R]];  ad_xi = [[W, 0], [V, W]];  coad_xi = ad_xi^T;
+///   right Jacobian: exp(xi + d) ~ exp(xi) exp(Jr(xi) d),
+///   left: exp(xi + d) ~ exp(Jl(xi) d) exp(xi);
+///   Jl(xi) = [[Jl(w), 0], [Q(w, v), Jl(w)]], Jr(xi) = Jl(-xi) = [[Jr(w), 0], [Q(-w, -v), Jr(w)]],
+///   Q(w, v) = V/2 + C (WV + VW + WVW) + Q2 (W^2 V + V W^2 - 3 WVW) + Q3 (WVW^2 + W^2 VW)
+///   [Barfoot17, Eq. 7.86, its Q(rho = v, phi = w), there in the upper-right block of the
+///   translation-first order]; inverses [[J^-1, 0], [-J^-1 Q J^-1, J^-1]].
+/// Sources: [Barfoot17] T. Barfoot, "State Estimation for Robotics", CUP 2017, §7.1;
+///   [Sola18] Sola et al., arXiv:1812.01537v4, Appendix D (linear-first there).
 #pragma once
 
 #include <cmath>
@@ -30,22 +32,41 @@
 
 namespace liedyn {
 
+/// The rigid-motion group SE(3) as a traits struct with the same static members as SO3:
+/// every operation is a static, noexcept, allocation-free function, templated on the scalar.
+///
+/// Storage: an Element is a pose X_AB = {R, p} (rotation matrix and position, not a 4x4
+/// matrix; to_matrix() gives the homogeneous form), acting on points as x -> R x + p.
+/// A Tangent is a twist xi = (omega, v), ANGULAR FIRST, both in body axes: omega = omega_B
+/// [rad/s] and v the body origin's velocity [m/s] (or, for exp/log, a rotation [rad] and a
+/// translation [m]); wrenches (torque, force) [N m, N] use the same order. Kinematics
+/// g' = g hat(xi): R' = R hat(omega), p' = R v. Use angular(), linear() and twist() rather than
+/// indices; to_linear_first() converts to the order of manif, Sophus and Pinocchio.
+/// Jacobians: the right (body) Jacobian satisfies exp(xi + d) ~ exp(xi) exp(Jr(xi) d), the left
+/// one exp(xi + d) ~ exp(Jl(xi) d) exp(xi).
+/// Error behaviour: nothing fails and nothing is checked. R is assumed to be a rotation (test
+/// an Element with is_valid()); a non-finite argument is not detected and propagates.
 template <typename Scalar_>  // float, double, or a scalar like Eigen::AutoDiffScalar
 struct SE3 {
-  using Scalar = Scalar_;
-  using Real = RealOf<Scalar>;
-  using Rotation = SO3<Scalar>;
-  static constexpr int dim = 6;
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Scalar = Scalar_;  ///< The scalar type (float, double or an autodiff scalar).
+  using Real = RealOf<Scalar>;  ///< The underlying real type (tolerances): RealOf<Scalar>.
+  using Rotation = SO3<Scalar>;  ///< The rotation group of the R block.
+  static constexpr int dim = 6;  ///< Dimension of the group (the size of a Tangent).
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;  ///< A 3x3 block (rotation, hat of a 3-vector).
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< A 3-vector (position, omega, v).
   /// X_AB: R = R_AB (orientation of B in A), p = p_AB (A's origin to B's origin, in A).
   struct Element {
-    Matrix3 R;
-    Vector3 p;
+    Matrix3 R;  ///< R_AB, the orientation of B in A (p_A = R_AB p_B + p_AB).
+    Vector3 p;  ///< p_AB, from A's origin to B's origin, in A axes [m].
   };
+  /// A twist (omega, v) [rad/s, m/s] in body axes, angular first; or a displacement
+  /// (rotation [rad], translation [m]) for exp() and log().
   using Tangent = Eigen::Matrix<Scalar, 6, 1>;  // (omega, v) [rad/s, m/s] or (rot, trans)
+  /// An element hat(xi) = [[hat(omega), v], [0, 0]] of the Lie algebra se(3), 4x4.
   using Algebra = Eigen::Matrix<Scalar, 4, 4>;  // hat(xi)
+  /// A 6x6 operator on Tangent, angular-first blocks: Ad, ad, coad and the Jacobians.
   using Matrix = Eigen::Matrix<Scalar, 6, 6>;   // Ad, ad, Jacobians
+  /// A point of R^3 that the group acts on (act()).
   using Point = Eigen::Matrix<Scalar, 3, 1>;
 
   // ---- twist accessors: the only place that knows the angular-first layout ----
@@ -97,6 +118,7 @@ struct SE3 {
   static Matrix from_linear_first(const Matrix& M) noexcept { return to_linear_first(M); }
 
   // ---- group ----
+  /// The identity pose (I, 0).
   static Element identity() noexcept { return Element{Matrix3::Identity(), Vector3::Zero()}; }
   /// X_AC = X_AB X_BC = (R_AB R_BC, R_AB p_BC + p_AB).
   static Element compose(const Element& a, const Element& b) noexcept {
@@ -124,7 +146,8 @@ struct SE3 {
     return twist(Rotation::vee(X.template topLeftCorner<3, 3>()), X.template topRightCorner<3, 1>());
   }
 
-  /// exp(xi) = (exp(w), Jl(w) v): one sqrt and one sin/cos for R and p.
+  /// exp(xi) = (exp(w), Jl(w) v) for xi = (w, v), with Jl the SO(3) left Jacobian: one sqrt
+  /// and one sin/cos for R and p. Any xi (the angle is not wrapped).
   static Element exp(const Tangent& xi) noexcept {
     const Vector3 w = xi.template head<3>();
     const Vector3 v = xi.template tail<3>();
@@ -133,7 +156,8 @@ struct SE3 {
     const Vector3 wxv = w.cross(v);
     return Element{Rotation::exp_with(w, f.A(), B), v + B * wxv + f.C() * w.cross(wxv)};
   }
-  /// (phi, Jl(phi)^-1 p) with phi = SO3::log(R) (angle in [0, pi]).
+  /// (phi, Jl(phi)^-1 p) with phi = SO3::log(R) (angle in [0, pi]). R must be a rotation
+  /// (not checked; see is_valid()).
   static Tangent log(const Element& g) noexcept {
     const Vector3 phi = Rotation::log(g.R);
     const lie_detail::AngleFunctions<Scalar> f(phi.squaredNorm());
@@ -141,7 +165,8 @@ struct SE3 {
     return twist(phi, g.p - Scalar(0.5) * pxp + f.D() * phi.cross(pxp));
   }
 
-  /// [[R, 0], [hat(p) R, R]].
+  /// The adjoint matrix Ad_X = [[R, 0], [hat(p) R, R]] (angular first): Ad_X xi is the twist
+  /// xi of B expressed in A's axes and about A's origin, vee(X hat(xi) X^-1).
   static Matrix Ad(const Element& g) noexcept {
     Matrix M;
     M.template topLeftCorner<3, 3>() = g.R;
@@ -150,7 +175,8 @@ struct SE3 {
     M.template bottomRightCorner<3, 3>() = g.R;
     return M;
   }
-  /// [[W, 0], [V, W]]: ad_xi eta = [xi, eta] = (w x w', w x v' - w' x v).
+  /// The algebra's adjoint ad_xi = [[W, 0], [V, W]] with W = hat(w), V = hat(v):
+  /// ad_xi eta = [xi, eta] = (w x w', w x v' - w' x v) for eta = (w', v').
   static Matrix ad(const Tangent& xi) noexcept {
     const Matrix3 W = Rotation::hat(xi.template head<3>());
     Matrix M;
@@ -169,30 +195,35 @@ struct SE3 {
     return twist(mu.template head<3>().cross(w) + mu_v.cross(xi.template tail<3>()), mu_v.cross(w));
   }
 
-  /// Jr(xi) = [[Jr(w), 0], [Q(-w, -v), Jr(w)]].
+  /// The right (body) Jacobian Jr(xi) = [[Jr(w), 0], [Q(-w, -v), Jr(w)]]: exp(xi + d) ~
+  /// exp(xi) exp(Jr(xi) d) to first order in d (Q: Barfoot17, Eq. 7.86; see the file).
   static Matrix right_jacobian(const Tangent& xi) noexcept { return jacobian(-xi); }
-  /// Jl(xi) = [[Jl(w), 0], [Q(w, v), Jl(w)]].
+  /// The left Jacobian Jl(xi) = [[Jl(w), 0], [Q(w, v), Jl(w)]] = Jr(-xi):
+  /// exp(xi + d) ~ exp(Jl(xi) d) exp(xi).
   static Matrix left_jacobian(const Tangent& xi) noexcept { return jacobian(xi); }
-  /// Jr(xi)^-1 = Jl(-xi)^-1.
+  /// Jr(xi)^-1 = Jl(-xi)^-1, in closed form. Not finite at |w| = 2 pi k (k >= 1), where the
+  /// SO(3) block is singular; finite on the range |w| <= pi of log().
   static Matrix right_jacobian_inverse(const Tangent& xi) noexcept {
     return jacobian_inverse(-xi);
   }
-  /// Jl(xi)^-1 = [[Jl^-1, 0], [-Jl^-1 Q Jl^-1, Jl^-1]].
+  /// Jl(xi)^-1 = [[Jl^-1, 0], [-Jl^-1 Q Jl^-1, Jl^-1]] (not finite at |w| = 2 pi k, as Jr^-1).
   static Matrix left_jacobian_inverse(const Tangent& xi) noexcept { return jacobian_inverse(xi); }
 
-  /// a exp(t log(a^-1 b)).
+  /// a exp(t log(a^-1 b)): t = 0 gives a, t = 1 gives b (a screw motion; the rotation takes
+  /// the shorter way); t outside [0, 1] extrapolates.
   static Element interpolate(const Element& a, const Element& b, const Scalar& t) noexcept {
     return compose(a, exp(t * log(compose(inverse(a), b))));
   }
-  /// (nearest rotation to R, p).
+  /// (nearest rotation to R, p): R by SO3::project(), p unchanged.
   static Element project(const Element& near) noexcept {
     return Element{Rotation::project(near.R), near.p};
   }
-  /// R valid to tol (SO3::is_valid) and p finite.
+  /// True when R is valid to tol (SO3::is_valid: finite, max |R^T R - I| <= tol, det R > 0)
+  /// and p is finite. tol is absolute, e.g. Tolerance<Scalar>::kOnGroup.
   static bool is_valid(const Element& g, const Real& tol) noexcept {
     return Rotation::is_valid(g.R, tol) && liedyn::is_finite(g.p);
   }
-  /// [[R, p], [0, 1]].
+  /// The homogeneous 4x4 matrix [[R, p], [0, 1]].
   static Algebra to_matrix(const Element& g) noexcept {
     Algebra M = Algebra::Identity();
     M.template topLeftCorner<3, 3>() = g.R;
