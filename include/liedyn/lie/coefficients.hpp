@@ -1,16 +1,17 @@
-// liedyn/lie/coefficients.hpp: the scalar coefficient functions of the SO(3)/SE(3) closed forms.
-// With t = |w|, W = hat(w) (INTEGRATORS.md §6):
-//   A = sin t / t                 exp:   R = I + A W + B W^2
-//   B = (1 - cos t) / t^2         Jr = I - B W + C W^2,  Jl = I + B W + C W^2
-//   C = (t - sin t) / t^3         Jr^-1 = I + W/2 + D W^2,  Jl^-1 = I - W/2 + D W^2
-//   D = 1/t^2 - (1 + cos t)/(2 t sin t)
-//   Q2 = (t^2 + 2 cos t - 2)/(2 t^4),  Q3 = (2t - 3 sin t + t cos t)/(2 t^5)   (SE(3) Q block)
-//   L = asin(s)/s, in terms of s = sin t (SO(3) log, cos t >= 0 only)
-// Each function switches to its own Horner series below its own angle (core/tolerance.hpp),
-// with the exact series coefficients of INTEGRATORS.md §6. Closed forms avoid cancellation:
-// B = A^2/(1 + cos t) for cos t > 0, (1 - cos t)/t^2 otherwise; D through
-// cot(t/2) = sin t / (1 - cos t), accurate up to and at t = pi.
-// AngleFunctions evaluates one sqrt and one sin/cos pair for all of them.
+/// \file
+/// liedyn/lie/coefficients.hpp: the scalar coefficient functions of the SO(3)/SE(3) closed forms.
+/// With t = |w|, W = hat(w) (INTEGRATORS.md §6):
+///   A = sin t / t                 exp:   R = I + A W + B W^2
+///   B = (1 - cos t) / t^2         Jr = I - B W + C W^2,  Jl = I + B W + C W^2
+///   C = (t - sin t) / t^3         Jr^-1 = I + W/2 + D W^2,  Jl^-1 = I - W/2 + D W^2
+///   D = 1/t^2 - (1 + cos t)/(2 t sin t)
+///   Q2 = (t^2 + 2 cos t - 2)/(2 t^4),  Q3 = (2t - 3 sin t + t cos t)/(2 t^5)   (SE(3) Q block)
+///   L = asin(s)/s, in terms of s = sin t (SO(3) log, cos t >= 0 only)
+/// Each function switches to its own Horner series below its own angle (core/tolerance.hpp),
+/// with the exact series coefficients of INTEGRATORS.md §6. Closed forms avoid cancellation:
+/// B = A^2/(1 + cos t) for cos t > 0, (1 - cos t)/t^2 otherwise; D through
+/// cot(t/2) = sin t / (1 - cos t), accurate up to and at t = pi.
+/// AngleFunctions evaluates one sqrt and one sin/cos pair for all of them.
 #pragma once
 
 #include <cmath>

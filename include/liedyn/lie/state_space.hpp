@@ -1,11 +1,12 @@
-// liedyn/lie/state_space.hpp: the product space G x R^N that every integrator steps.
-// A state is (g, x): g on the group, x a plain vector (the twist xi followed by actuator
-// states). Its derivative is ONE Eigen vector k = (k_g, k_x) of size Group::dim + N:
-// k_g is the body velocity (g' = g hat(k_g)), k_x the time derivative of x. So the linear
-// combinations of CF4, RKMK4 and RK4 are plain vector arithmetic (DESIGN.md, state space).
-//   retract(y, k, h)   = (g exp(h k_g), x + h k_x)           (the frozen flow, INTEGRATORS.md §0)
-//   bracket(a, b)      = ([a_g, b_g], 0)                      (group part only)
-//   dexp_inverse(u, k) = (Jr(u_g)^-1 k_g, k_x)                (exact, INTEGRATORS.md §2.5)
+/// \file
+/// liedyn/lie/state_space.hpp: the product space G x R^N that every integrator steps.
+/// A state is (g, x): g on the group, x a plain vector (the twist xi followed by actuator
+/// states). Its derivative is ONE Eigen vector k = (k_g, k_x) of size Group::dim + N:
+/// k_g is the body velocity (g' = g hat(k_g)), k_x the time derivative of x. So the linear
+/// combinations of CF4, RKMK4 and RK4 are plain vector arithmetic (DESIGN.md, state space).
+///   retract(y, k, h)   = (g exp(h k_g), x + h k_x)           (the frozen flow, INTEGRATORS.md §0)
+///   bracket(a, b)      = ([a_g, b_g], 0)                      (group part only)
+///   dexp_inverse(u, k) = (Jr(u_g)^-1 k_g, k_x)                (exact, INTEGRATORS.md §2.5)
 #pragma once
 
 #include <Eigen/Core>
@@ -15,20 +16,30 @@
 
 namespace liedyn {
 
+/// The product space G x R^N that every integrator steps, as a traits struct of static,
+/// noexcept, allocation-free functions (Group: SO3 or SE3 at some scalar).
+///
+/// A State is (g, x): g on the group, x a plain vector (for a mechanical system the body twist
+/// xi followed by any actuator states). A derivative is ONE vector k = (k_g, k_x) of size
+/// Group::dim + N: k_g is the body velocity (g' = g hat(k_g), right-trivialised, in body axes;
+/// for SE3 angular first), k_x the time derivative of x. Nothing is checked except by
+/// is_valid(); a non-finite argument propagates.
 template <typename Group_, int N>
 struct StateSpace {
-  using Group = Group_;
-  using Scalar = typename Group::Scalar;
-  using Real = RealOf<Scalar>;
-  static constexpr int group_dim = Group::dim;
-  static constexpr int vector_dim = N;
-  static constexpr int dim = Group::dim + N;
-  using Vector = Eigen::Matrix<Scalar, N, 1>;
+  using Group = Group_;  ///< The group G of the g part (SO3 or SE3).
+  using Scalar = typename Group::Scalar;  ///< The scalar type of the group.
+  using Real = RealOf<Scalar>;  ///< The underlying real type (tolerances).
+  static constexpr int group_dim = Group::dim;  ///< Group::dim, the size of k_g.
+  static constexpr int vector_dim = N;  ///< N, the size of x and of k_x.
+  static constexpr int dim = Group::dim + N;  ///< Group::dim + N, the size of a Tangent.
+  using Vector = Eigen::Matrix<Scalar, N, 1>;  ///< The vector part x (or k_x).
+  /// A derivative (k_g, k_x): the body velocity of g followed by dx/dt.
   using Tangent = Eigen::Matrix<Scalar, dim, 1>;  // (k_g, k_x)
-  using GroupTangent = typename Group::Tangent;
+  using GroupTangent = typename Group::Tangent;  ///< The group part k_g (a Group::Tangent).
+  /// A point (g, x) of G x R^N.
   struct State {
-    typename Group::Element g;
-    Vector x;
+    typename Group::Element g;  ///< The group part (for a rigid body: R_WB, or the pose X_WB).
+    Vector x;  ///< The vector part (for a mechanical system: the body twist, then actuators).
   };
 
   /// The group part k_g of a derivative.
@@ -45,7 +56,7 @@ struct StateSpace {
     return k;
   }
 
-  /// (g exp(h k_g), x + h k_x).
+  /// (g exp(h k_g), x + h k_x): the flow of the frozen derivative k for a time h.
   static State retract(const State& y, const Tangent& k, const Scalar& h) noexcept {
     const GroupTangent k_g = h * k.template head<Group::dim>();
     return State{Group::compose(y.g, Group::exp(k_g)), y.x + h * k.template tail<N>()};
@@ -67,7 +78,8 @@ struct StateSpace {
     out.template tail<N>() = k.template tail<N>();
     return out;
   }
-  /// True when x is finite and g is on the group within `tol` (Group::is_valid).
+  /// True when x is finite and g is on the group within `tol` (Group::is_valid), e.g.
+  /// tol = Tolerance<Scalar>::kOnGroup.
   static bool is_valid(const State& y, const Real& tol) noexcept {
     return is_finite(y.x) && Group::is_valid(y.g, tol);
   }
