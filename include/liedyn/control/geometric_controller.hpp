@@ -40,19 +40,22 @@ namespace liedyn {
 
 /// Which angular feed-forward terms the moment uses (kExact is the paper's eq. (16)).
 enum class FeedForward : std::uint8_t {
-  kExact,                 // W_d and W_d'
-  kNoAngularAcceleration, // W_d, with W_d' = 0
-  kNone,                  // W_d = W_d' = 0
+  kExact,                  ///< W_d and W_d'
+  kNoAngularAcceleration,  ///< W_d, with W_d' = 0
+  kNone,                   ///< W_d = W_d' = 0
 };
 
+/// The gains of geometric_control(), diagonal: per inertial (NED) axis for k_x and k_v, per
+/// body (FRD) axis for k_R and k_Omega; the paper's scalar gains are Vector3::Constant(k). The
+/// defaults (zero) are invalid: set them, e.g. with lee2010_gains() or pole_placement_gains().
 template <typename Scalar>
 struct GeometricGains {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Vector3 k_x = Vector3::Zero();      // [N/m]
-  Vector3 k_v = Vector3::Zero();      // [N s/m]
-  Vector3 k_R = Vector3::Zero();      // [N m]
-  Vector3 k_Omega = Vector3::Zero();  // [N m s]
-  FeedForward feed_forward = FeedForward::kExact;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;     ///< one gain per axis
+  Vector3 k_x = Vector3::Zero();                   ///< position gain [N/m], NED axes
+  Vector3 k_v = Vector3::Zero();                   ///< velocity gain [N s/m], NED axes
+  Vector3 k_R = Vector3::Zero();                   ///< attitude gain [N m], body axes
+  Vector3 k_Omega = Vector3::Zero();               ///< angular-rate gain [N m s], body axes
+  FeedForward feed_forward = FeedForward::kExact;  ///< angular feed-forward terms used
 
   /// kNotFinite for non-finite gains, kInvalidArgument unless every gain is > 0.
   Status validate() const noexcept {
@@ -101,10 +104,10 @@ GeometricGains<Scalar> pole_placement_gains(const Scalar& mass,
 /// The controller's model of the vehicle.
 template <typename Scalar>
 struct GeometricControllerParams {
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  Scalar mass = Scalar(0);                          // [kg]
-  Matrix3 inertia = Matrix3::Zero();                // J [kg m^2], body axes
-  Scalar gravity = Scalar(kStandardGravity<Scalar>);  // [m/s^2]
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;        ///< 3x3 matrix (inertia)
+  Scalar mass = Scalar(0);                            ///< m [kg], > 0
+  Matrix3 inertia = Matrix3::Zero();                  ///< J [kg m^2], body FRD axes
+  Scalar gravity = Scalar(kStandardGravity<Scalar>);  ///< g [m/s^2] along +e3 (NED), >= 0
 
   /// kNotFinite / kInvalidArgument unless mass > 0, gravity >= 0 and J finite.
   Status validate() const noexcept {
@@ -126,20 +129,22 @@ GeometricControllerParams<Scalar> controller_params(const QuadrotorParams<Scalar
   return c;
 }
 
+/// The result of geometric_control(): the wrench command (thrust f, moment M) and the
+/// tracking diagnostics (Lee et al. 2010, eqs. 6-16).
 template <typename Scalar>
 struct GeometricControlOutput {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
-  Scalar thrust = Scalar(0);               // f [N] (force -f e3 in body axes)
-  Vector3 moment = Vector3::Zero();        // M [N m], body axes
-  Vector3 e_x = Vector3::Zero();           // position error [m], NED
-  Vector3 e_v = Vector3::Zero();           // velocity error [m/s], NED
-  Vector3 e_R = Vector3::Zero();           // attitude error
-  Vector3 e_Omega = Vector3::Zero();       // angular-rate error [rad/s], body axes
-  Scalar Psi = Scalar(0);                  // attitude error function, in [0, 2]
-  Matrix3 R_d = Matrix3::Identity();       // desired attitude (body D to NED)
-  Vector3 Omega_d = Vector3::Zero();       // desired body rate [rad/s] (in D axes)
-  Vector3 Omega_d_dot = Vector3::Zero();   // its derivative [rad/s^2]
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;  ///< 3x3 matrix
+  Scalar thrust = Scalar(0);                    ///< f [N] (force -f e3 in body axes)
+  Vector3 moment = Vector3::Zero();             ///< M [N m], body axes
+  Vector3 e_x = Vector3::Zero();                ///< position error x - x_d [m], NED
+  Vector3 e_v = Vector3::Zero();                ///< velocity error x' - x_d' [m/s], NED
+  Vector3 e_R = Vector3::Zero();                ///< attitude error (R_d^T R - R^T R_d)^v / 2
+  Vector3 e_Omega = Vector3::Zero();            ///< angular-rate error [rad/s], body axes
+  Scalar Psi = Scalar(0);                       ///< error function tr(I - R_d^T R) / 2, in [0, 2]
+  Matrix3 R_d = Matrix3::Identity();            ///< desired attitude R_WD (body D to NED)
+  Vector3 Omega_d = Vector3::Zero();            ///< desired body rate [rad/s] (in D axes)
+  Vector3 Omega_d_dot = Vector3::Zero();        ///< its derivative [rad/s^2]
 };
 
 namespace geometric_detail {
@@ -161,8 +166,8 @@ void unit_derivatives(const Eigen::Matrix<Scalar, 3, 1>& n, const Eigen::Matrix<
 }
 }  // namespace geometric_detail
 
-/// The geometric controller at pose g (R, p) and body twist xi = (W, v) [rad/s, m/s] tracking
-/// `ref`. Writes `out` and returns kOk; kNotFinite for non-finite inputs, kInvalidArgument for
+/// The geometric controller at pose g (R = R_WB, p NED [m]) and body twist xi = (W, v)
+/// [rad/s, m/s] (angular first, body FRD axes) tracking `ref`. Writes `out` and returns kOk; kNotFinite for non-finite inputs, kInvalidArgument for
 /// bad gains or params, kNearSingular when the commanded force A vanishes (|A| <= sqrt(eps)
 /// m g: no thrust direction) or b1d is parallel to b3d; `out` is untouched on any error.
 template <typename Scalar>
