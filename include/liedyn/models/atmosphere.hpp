@@ -47,22 +47,23 @@
 
 namespace liedyn {
 
-/// The constants of the 1976 standard atmosphere, in the real type of Scalar.
+/// The constants of the 1976 standard atmosphere, in the real type of Scalar (U.S. Standard
+/// Atmosphere, 1976, via the layer table of PARAMETERS.md §8).
 template <typename Scalar>
 struct StandardAtmosphereConstants {
-  using Real = RealOf<Scalar>;
-  static constexpr Real kGasConstant = Real(8314.32);         // R* [J/(kmol K)]
-  static constexpr Real kMolarMass = Real(28.9644);           // M0 [kg/kmol], sea-level air
-  static constexpr Real kEarthRadius = Real(6356766.0);       // r0 [m], for H <-> z
-  static constexpr Real kHeatRatio = Real(1.4);               // gamma
-  static constexpr Real kSeaLevelPressure = Real(101325.0);   // p0 [Pa]
-  static constexpr Real kSeaLevelTemperature = Real(288.15);  // T0 [K]
-  static constexpr Real kGravity = kStandardGravity<Scalar>;  // g0 [m/s^2]
+  using Real = RealOf<Scalar>;                                ///< the real type of Scalar
+  static constexpr Real kGasConstant = Real(8314.32);         ///< R* [J/(kmol K)]
+  static constexpr Real kMolarMass = Real(28.9644);           ///< M0 [kg/kmol], sea-level air
+  static constexpr Real kEarthRadius = Real(6356766.0);       ///< r0 [m], for H <-> z
+  static constexpr Real kHeatRatio = Real(1.4);               ///< gamma (speed of sound)
+  static constexpr Real kSeaLevelPressure = Real(101325.0);   ///< p0 [Pa]
+  static constexpr Real kSeaLevelTemperature = Real(288.15);  ///< T0 [K]
+  static constexpr Real kGravity = kStandardGravity<Scalar>;  ///< g0 [m/s^2]
   /// Specific gas constant R = R*/M0 = 287.053 J/(kg K).
   static constexpr Real kSpecificGasConstant = kGasConstant / kMolarMass;
-  /// Lowest and highest geopotential altitude of the layers implemented here [m'].
+  /// Lowest geopotential altitude of the layers implemented here [m'].
   static constexpr Real kMinAltitude = Real(-5000.0);
-  static constexpr Real kMaxAltitude = Real(47000.0);
+  static constexpr Real kMaxAltitude = Real(47000.0);  ///< highest altitude of the layers [m']
 };
 
 /// Geopotential altitude H [m'] of a geometric altitude z [m]: H = r0 z / (r0 + z).
@@ -82,22 +83,23 @@ Scalar geometric_from_geopotential(const Scalar& H) noexcept {
 /// The state of the air at one altitude.
 template <typename Scalar>
 struct AtmosphereSample {
-  Scalar temperature;     // [K]
-  Scalar pressure;        // [Pa]
-  Scalar density;         // [kg/m^3]
-  Scalar speed_of_sound;  // [m/s]
+  Scalar temperature;     ///< T [K]
+  Scalar pressure;        ///< p [Pa]
+  Scalar density;         ///< rho [kg/m^3]
+  Scalar speed_of_sound;  ///< a = sqrt(gamma R T) [m/s]
 };
 
+/// Which atmosphere an Atmosphere evaluates.
 enum class AtmosphereModel : std::uint8_t {
-  kStandard1976,     // US76 / ISA, layers 0-3 (-5 km' to 47 km')
-  kConstantDensity,  // rho, T constant; hydrostatic pressure p0 - rho g0 H
+  kStandard1976,     ///< US76 / ISA, layers 0-3 (-5 km' to 47 km')
+  kConstantDensity,  ///< rho, T constant; hydrostatic pressure p0 - rho g0 H
 };
 
 /// Parameters of an Atmosphere. The default is the standard atmosphere.
 template <typename Scalar>
 struct AtmosphereParameters {
-  using Real = RealOf<Scalar>;
-  AtmosphereModel model = AtmosphereModel::kStandard1976;
+  using Real = RealOf<Scalar>;                             ///< the real type of Scalar
+  AtmosphereModel model = AtmosphereModel::kStandard1976;  ///< which model
   /// Constant-density model only: density [kg/m^3] (default: ISA sea level, 1.2250).
   Scalar density = Scalar(Real(1.225));
   /// Constant-density model only: temperature [K] for the speed of sound (ISA sea level).
@@ -121,9 +123,9 @@ struct AtmosphereParameters {
 template <typename Scalar>
 class Atmosphere {
  public:
-  using Real = RealOf<Scalar>;
-  using Constants = StandardAtmosphereConstants<Scalar>;
-  static constexpr int kLayers = 4;
+  using Real = RealOf<Scalar>;                            ///< the real type of Scalar
+  using Constants = StandardAtmosphereConstants<Scalar>;  ///< the US76 constants
+  static constexpr int kLayers = 4;                       ///< US76 layers implemented (0-3)
 
   /// The standard atmosphere.
   Atmosphere() noexcept { compute_base_pressures(); }
@@ -138,8 +140,8 @@ class Atmosphere {
     out.compute_base_pressures();
     return Status::kOk;
   }
-  /// A constant-density atmosphere of density rho and temperature T (kInvalidArgument if either
-  /// is not positive).
+  /// A constant-density atmosphere of density rho [kg/m^3] and temperature T [K] (kNotFinite if
+  /// either is not finite, kInvalidArgument if either is not positive; out untouched then).
   static Status constant_density(const Scalar& rho, const Scalar& T, Atmosphere& out) noexcept {
     AtmosphereParameters<Scalar> p;
     p.model = AtmosphereModel::kConstantDensity;
@@ -148,10 +150,11 @@ class Atmosphere {
     return make(p, out);
   }
 
+  /// Which model it evaluates.
   AtmosphereModel model() const noexcept { return model_; }
 
   /// T, p, rho, a at geopotential altitude H [m']; kInvalidArgument outside the layers,
-  /// kNotFinite for a non-finite H.
+  /// kNotFinite for a non-finite H; out untouched unless kOk.
   Status at_geopotential(const Scalar& H, AtmosphereSample<Scalar>& out) const noexcept {
     if (!is_finite_scalar(H)) return Status::kNotFinite;
     if (H < Scalar(Constants::kMinAltitude) || H > Scalar(Constants::kMaxAltitude)) {
@@ -160,7 +163,8 @@ class Atmosphere {
     out = sample(H);
     return Status::kOk;
   }
-  /// T, p, rho, a at geometric altitude z [m] (converted to H first).
+  /// T, p, rho, a at geometric altitude z [m] (converted to H first); kNotFinite for a
+  /// non-finite z, kInvalidArgument outside the layers; out untouched unless kOk.
   Status at_geometric(const Scalar& z, AtmosphereSample<Scalar>& out) const noexcept {
     if (!is_finite_scalar(z)) return Status::kNotFinite;
     return at_geopotential(geopotential_from_geometric(z), out);
