@@ -1,26 +1,33 @@
-// liedyn/core/status.hpp: the one error type of liedyn.
-// Nothing in liedyn throws. Every call that can fail on user data returns a Status (marked
-// [[nodiscard]]: ignoring it warns) and writes its result only when the status is kOk.
-// Usable under -fno-exceptions -fno-rtti; message() is a constexpr lookup (no allocation).
+/// \file
+/// liedyn/core/status.hpp: the one error type of liedyn.
+/// Nothing in liedyn throws. Every call that can fail on user data returns a Status (marked
+/// [[nodiscard]]: ignoring it warns) and writes its result only when the status is kOk.
+/// Usable under -fno-exceptions -fno-rtti; message() is a constexpr lookup (no allocation).
 #pragma once
 
 #include <cstdint>
 
+/// `[[nodiscard]]`, as a macro because clang-format 14 mangles
+/// `enum class [[nodiscard]] Status : ...` (STYLE.md §7).
 #define LIEDYN_NODISCARD [[nodiscard]]
 
 namespace liedyn {
 
+/// The result of every liedyn call that can fail on user data (nothing in liedyn throws).
+/// [[nodiscard]]: ignoring a returned Status warns. A call that returns anything but kOk
+/// leaves its outputs untouched, except where its documentation says otherwise (kSaturated,
+/// and reports such as TrimReport that are always written).
 enum class LIEDYN_NODISCARD Status : std::uint8_t {
-  kOk = 0,
-  kNotFinite,          // a NaN or an infinity in a state, an input or a parameter
-  kNotOnManifold,      // a group element off the group beyond the tolerance (R not a rotation)
-  kNearSingular,       // a matrix to be inverted or factorised is (numerically) singular
-  kInvalidArgument,    // a value out of its documented range (dt <= 0, m <= 0, ...)
-  kNotSymmetric,       // an inertia or added-mass matrix that is not symmetric
-  kNotPositiveDefinite,  // an inertia that is not positive definite
-  kSaturated,          // a command was clipped to its limits (the result is still usable)
-  kNoSolution,         // a solver (trim, ...) found no solution
-  kDiverged,           // an iteration did not converge, or a state became non-finite
+  kOk = 0,             ///< Success: the outputs are written.
+  kNotFinite,          ///< a NaN or an infinity in a state, an input or a parameter
+  kNotOnManifold,      ///< a group element off the group beyond the tolerance (R not a rotation)
+  kNearSingular,       ///< a matrix to be inverted or factorised is (numerically) singular
+  kInvalidArgument,    ///< a value out of its documented range (dt <= 0, m <= 0, ...)
+  kNotSymmetric,       ///< an inertia or added-mass matrix that is not symmetric
+  kNotPositiveDefinite,  ///< an inertia that is not positive definite
+  kSaturated,          ///< a command was clipped to its limits (the result is still usable)
+  kNoSolution,         ///< a solver (trim, ...) found no solution
+  kDiverged,           ///< an iteration did not converge, or a state became non-finite
 };
 
 /// True when `s` is Status::kOk.

@@ -1,14 +1,16 @@
-// liedyn/core/tolerance.hpp: every threshold of liedyn, derived once from the scalar's epsilon.
-// No literal epsilon appears anywhere else in the library (STYLE.md §5).
-//
-// Tolerance<Scalar>::kEps is std::numeric_limits<Real>::epsilon(), with Real = RealOf<Scalar> the
-// underlying real type (double for Eigen::AutoDiffScalar<VectorXd>). Roots are computed by constexpr
-// Newton iterations with a fixed count (a `cur == prev` stop would trip -Wfloat-equal).
-//
-// SeriesSwitch<Real, F> gives the switch angle and term count of a coefficient function F
-// (INTEGRATORS.md §6): below t_s = (eps |a_0 / a_N|)^(1/(2N)) the Horner series
-// sum_{k<N} a_k t^(2k) is used, so that the first omitted term is one eps at t_s; N is the
-// smallest N >= 2 for which the closed form's rounding bound K eps / t_s^m is <= 16 eps.
+/// \file
+/// liedyn/core/tolerance.hpp: every threshold of liedyn, derived once from the scalar's epsilon.
+/// No literal epsilon appears anywhere else in the library (STYLE.md §5).
+///
+/// Tolerance<Scalar>::kEps is std::numeric_limits<Real>::epsilon(), with Real = RealOf<Scalar>
+/// the underlying real type (double for Eigen::AutoDiffScalar<VectorXd>). Roots are computed by
+/// constexpr Newton iterations with a fixed count (a `cur == prev` stop would trip
+/// -Wfloat-equal).
+///
+/// SeriesSwitch<Real, F> gives the switch angle and term count of a coefficient function F
+/// (INTEGRATORS.md §6): below t_s = (eps |a_0 / a_N|)^(1/(2N)) the Horner series
+/// sum_{k<N} a_k t^(2k) is used, so that the first omitted term is one eps at t_s; N is the
+/// smallest N >= 2 for which the closed form's rounding bound K eps / t_s^m is <= 16 eps.
 #pragma once
 
 #include <limits>
@@ -46,9 +48,12 @@ constexpr double int_power(double x, int n) {
 
 }  // namespace detail
 
+/// Every threshold of liedyn for a scalar type, derived once from the epsilon of its real type
+/// (STYLE.md §5): float, double, or an autodiff scalar (whose real type's epsilon is used).
+/// All members are dimensionless compile-time constants of type Real.
 template <typename Scalar>
 struct Tolerance {
-  using Real = RealOf<Scalar>;
+  using Real = RealOf<Scalar>;  ///< The underlying real type (double for AutoDiffScalar<VectorXd>).
   /// Machine epsilon of the underlying real type.
   static constexpr Real kEps = std::numeric_limits<Real>::epsilon();
   /// sqrt(eps): 1.5e-8 (double), 3.5e-4 (float).
@@ -112,7 +117,8 @@ constexpr CoefficientTable<Real, N> coefficient_table() {
 /// unrolled, e.g. at -Os: software double arithmetic in float code on a single-precision FPU.)
 template <typename F, typename Real>
 struct SeriesCoefficients {
-  static constexpr int kTerms = SeriesSwitch<Real, F>::kTerms;
+  static constexpr int kTerms = SeriesSwitch<Real, F>::kTerms;  ///< N, the table's length.
+  /// a_0 ... a_{N-1} of F, each rounded to Real.
   static constexpr detail::CoefficientTable<Real, kTerms> kTable =
       detail::coefficient_table<F, Real, kTerms>();
 };
