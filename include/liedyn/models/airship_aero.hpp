@@ -55,17 +55,21 @@
 
 namespace liedyn {
 
-/// A pair of identical fins (the horizontal pair or the vertical pair).
+/// A pair of identical fins (the horizontal pair or the vertical pair), placed symmetrically
+/// about the hull axis at (station, +-radial_offset, 0) (horizontal) or (station, 0,
+/// -+radial_offset) (vertical), FRD from the CV. Lift C_L = eta a_f sin(alpha + phi)
+/// cos(alpha + phi), drag C_D = C_D0f + k_i C_L^2, with phi = tau delta_e (horizontal) or
+/// phi = -tau delta_r (vertical).
 template <typename Scalar>
 struct FinPairParameters {
-  Scalar area = Scalar(0);                   // planform area of ONE fin [m^2] (0: no fins)
-  Scalar station = Scalar(0);                // x of the centre of pressure from the CV [m], < 0 aft
-  Scalar radial_offset = Scalar(0);          // distance of the centre of pressure from the axis [m]
-  Scalar lift_slope = Scalar(0);             // a_f, dC_L/dalpha of one fin [1/rad]
-  Scalar efficiency = Scalar(1);             // eta, hull-interference factor (0, 1]
-  Scalar control_effectiveness = Scalar(0);  // tau = d(alpha_eff)/d(delta) [-]
-  Scalar drag_coefficient = Scalar(0);       // C_D0f on the fin area [-]
-  Scalar induced_drag_factor = Scalar(0);    // k_i in C_D = C_D0f + k_i C_L^2 [-]
+  Scalar area = Scalar(0);                   ///< planform area of ONE fin [m^2] (0: no fins)
+  Scalar station = Scalar(0);                ///< x of the CoP from the CV [m], < 0 aft
+  Scalar radial_offset = Scalar(0);          ///< distance of the CoP from the axis [m], >= 0
+  Scalar lift_slope = Scalar(0);             ///< a_f, dC_L/dalpha of one fin [1/rad]
+  Scalar efficiency = Scalar(1);             ///< eta, hull-interference factor (0, 1]
+  Scalar control_effectiveness = Scalar(0);  ///< tau = d(alpha_eff)/d(delta) [-]
+  Scalar drag_coefficient = Scalar(0);       ///< C_D0f on the fin area [-]
+  Scalar induced_drag_factor = Scalar(0);    ///< k_i in C_D = C_D0f + k_i C_L^2 [-]
 
   /// kNotFinite, or kInvalidArgument for a negative area, slope, drag or factor, an efficiency
   /// outside [0, 1] or a negative radial offset.
@@ -90,14 +94,17 @@ struct FinPairParameters {
   }
 };
 
-/// The aerodynamic coefficients. All zero: an ideal fluid (no viscous loads at all).
+/// The aerodynamic coefficients. All zero: an ideal fluid (no viscous loads at all). The
+/// presets (airship_presets.hpp) say where each default comes from (PARAMETERS.md §7).
 template <typename Scalar>
 struct AirshipAeroParameters {
-  Scalar hull_drag_coefficient = Scalar(0);        // C_D0 on V^(2/3) [-]
-  Scalar cross_flow_drag_coefficient = Scalar(0);  // C_dc of a hull section [-]
-  FinPairParameters<Scalar> horizontal_fins;       // elevator pair
-  FinPairParameters<Scalar> vertical_fins;         // rudder pair
+  Scalar hull_drag_coefficient = Scalar(0);        ///< C_D0 on V^(2/3) [-]
+  Scalar cross_flow_drag_coefficient = Scalar(0);  ///< C_dc of a hull section [-]
+  FinPairParameters<Scalar> horizontal_fins;       ///< elevator pair
+  FinPairParameters<Scalar> vertical_fins;         ///< rudder pair
 
+  /// kNotFinite, or kInvalidArgument for a negative hull coefficient; else the first failing
+  /// FinPairParameters::validate() (horizontal, then vertical).
   Status validate() const noexcept {
     if (!is_finite_scalar(hull_drag_coefficient) ||
         !is_finite_scalar(cross_flow_drag_coefficient)) {
@@ -114,21 +121,29 @@ struct AirshipAeroParameters {
   static AirshipAeroParameters ideal_fluid() noexcept { return AirshipAeroParameters{}; }
 };
 
-/// Evaluates the loads above; built once from the coefficients and the hull geometry.
+/// The quasi-steady viscous aerodynamic loads b of an airship (THEORY.md §6.6) from the
+/// AIR-RELATIVE twist xi_a = (omega, v_a) of the centre of volume (CV) and the density rho:
+/// hull axial drag, hull viscous cross-flow (Gauss-Chebyshev quadrature over the ellipsoidal
+/// hull) and the four fins. Body axes FRD; wrench (torque about the CV [N m], force [N]). The
+/// potential-flow loads (Munk moment, added-mass Coriolis terms) are not here: they come from
+/// the added mass in the inertia. Every term dissipates (xi_a . b <= 0). Built once from the
+/// coefficients and the hull geometry with make(); the queries are infallible.
 template <typename Scalar>
 class AirshipAerodynamics {
  public:
-  using Group = SE3<Scalar>;
-  using Tangent = typename Group::Tangent;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using Real = RealOf<Scalar>;
+  using Group = SE3<Scalar>;                    ///< the group of the twist and wrench
+  using Tangent = typename Group::Tangent;      ///< twist or wrench, angular first, FRD
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, FRD
+  using Real = RealOf<Scalar>;                  ///< the real type of Scalar
   /// Gauss-Chebyshev nodes of the cross-flow integral.
   static constexpr int kNodes = 16;
 
+  /// All coefficients zero (no loads) and no hull; build a real one with make().
   AirshipAerodynamics() noexcept { set_nodes(); }
 
   /// length, diameter [m] of the (equivalent ellipsoidal) hull, volume [m^3].
-  /// The Status of params.validate(), or kNotFinite / kInvalidArgument for the geometry.
+  /// The Status of params.validate(), or kNotFinite / kInvalidArgument for the geometry
+  /// (each must be > 0); `out` is written only on kOk.
   static Status make(const AirshipAeroParameters<Scalar>& params,
                      const Scalar& length,
                      const Scalar& diameter,
@@ -161,7 +176,7 @@ class AirshipAerodynamics {
            fins(xi_a, rho, elevator, rudder);
   }
 
-  /// Term 1: (0, X e1).
+  /// Term 1, hull axial drag: (0, X e1), X = -1/2 rho C_D0 V^(2/3) |u_a| u_a [N].
   Tangent hull_axial_drag(const Tangent& xi_a, const Scalar& rho) const noexcept {
     using std::abs;
     const Scalar u = xi_a(3);
@@ -170,7 +185,7 @@ class AirshipAerodynamics {
     return w;
   }
 
-  /// Term 2: the cross-flow force and its moment about O.
+  /// Term 2: the viscous cross-flow force on the hull and its moment about the CV.
   Tangent hull_cross_flow(const Tangent& xi_a, const Scalar& rho) const noexcept {
     using std::sqrt;
     Tangent w = Tangent::Zero();
@@ -203,7 +218,8 @@ class AirshipAerodynamics {
     return w;
   }
 
-  /// Term 3: the four fins.
+  /// Term 3: the four fins (lift and drag of each at its local air velocity), elevator and
+  /// rudder deflections [rad] as given (not clipped here).
   Tangent fins(const Tangent& xi_a,
                const Scalar& rho,
                const Scalar& elevator,
@@ -236,6 +252,7 @@ class AirshipAerodynamics {
     return w;
   }
 
+  /// The coefficients it was built from.
   const AirshipAeroParameters<Scalar>& parameters() const noexcept { return params_; }
 
  private:
