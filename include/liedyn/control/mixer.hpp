@@ -28,25 +28,38 @@
 
 namespace liedyn {
 
+/// What Mixer::mix() produced: the rotor commands and what they achieve, with a record of the
+/// saturation steps (1: collective thrust clipped, 2: roll/pitch scaled by a, 3: yaw by b).
 template <typename Scalar, int N>
 struct MixerOutput {
-  using Vector = Eigen::Matrix<Scalar, N, 1>;
-  Vector thrusts = Vector::Zero();  // rotor thrusts t_i [N]
-  Vector speeds = Vector::Zero();   // rotor speeds sqrt(t_i / k_f) [rad/s]
-  Scalar thrust = Scalar(0);        // achieved collective thrust [N]
-  Eigen::Matrix<Scalar, 3, 1> moment = Eigen::Matrix<Scalar, 3, 1>::Zero();  // achieved [N m]
-  bool thrust_clipped = false;      // step 1 changed the requested thrust
-  Scalar roll_pitch_scale = Scalar(1);  // a of step 2
-  Scalar yaw_scale = Scalar(1);         // b of step 3
+  using Vector = Eigen::Matrix<Scalar, N, 1>;  ///< one value per rotor
+  Vector thrusts = Vector::Zero();             ///< rotor thrusts t_i [N]
+  Vector speeds = Vector::Zero();              ///< rotor speeds sqrt(max(t_i, 0) / k_f) [rad/s]
+  Scalar thrust = Scalar(0);                   ///< achieved collective thrust T [N] (force -T e3)
+  /// Achieved body moment (roll, pitch, yaw) [N m], FRD axes.
+  Eigen::Matrix<Scalar, 3, 1> moment = Eigen::Matrix<Scalar, 3, 1>::Zero();
+  bool thrust_clipped = false;          ///< step 1 changed the requested thrust
+  Scalar roll_pitch_scale = Scalar(1);  ///< a in [0, 1] of step 2 (1: roll/pitch met in full)
+  Scalar yaw_scale = Scalar(1);         ///< b in [0, 1] of step 3 (1: yaw met in full)
 };
 
+/// From a desired collective thrust and body moment to rotor thrusts and speeds, with
+/// saturation handled in priority order: collective thrust first, then roll and pitch, then yaw.
+///
+/// Allocation (models/rotor.hpp): (T, M_x, M_y, M_z) = B t, t the rotor thrusts, B 4 x N, and
+/// P = B^T (B B^T)^-1 computed once, in make(). A request the rotors can meet comes back
+/// exactly; otherwise the thrust is kept whenever it is feasible, the roll/pitch moment keeps
+/// its direction and is scaled down, and yaw gives way first. Bounds are per rotor, possibly
+/// infinite for an ideal vehicle.
+/// \tparam N the number of rotors.
 template <typename Scalar, int N>
 class Mixer {
  public:
-  using Vector = Eigen::Matrix<Scalar, N, 1>;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using Output = MixerOutput<Scalar, N>;
+  using Vector = Eigen::Matrix<Scalar, N, 1>;   ///< one value per rotor
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< body moment, FRD
+  using Output = MixerOutput<Scalar, N>;        ///< the result of mix()
 
+  /// An all-zero placeholder; build a usable one with make() or make_mixer().
   Mixer() noexcept
       : B_(Eigen::Matrix<Scalar, 4, N>::Zero()),
         P_(Eigen::Matrix<Scalar, N, 4>::Zero()),
@@ -55,7 +68,9 @@ class Mixer {
         inv_k_f_(Vector::Zero()) {}
 
   /// From the rotor list and per-rotor thrust bounds [N] (lower < upper; infinities allowed).
-  /// kNearSingular when the rotors cannot produce every (thrust, moment) combination.
+  /// \return the Status of validate_rotors(), kNotFinite for a NaN bound, kInvalidArgument
+  ///   unless lower < upper for every rotor, kNearSingular when the rotors cannot produce every
+  ///   (thrust, moment) combination; `out` is written only on kOk.
   static Status make(const RotorArray<Scalar, N>& rotors, const Vector& lower,
                      const Vector& upper, Mixer& out) noexcept {
     Status s = validate_rotors<Scalar, N>(rotors);
@@ -78,7 +93,10 @@ class Mixer {
     return Status::kOk;
   }
 
-  /// Thrust T [N] (the force is -T e3) and body moment M [N m] -> rotor thrusts and speeds.
+  /// Thrust T [N] (the force is -T e3) and body moment M [N m] (FRD) -> rotor thrusts and
+  /// speeds. \return kOk if the request is met exactly, kSaturated when anything was clipped
+  ///   (`out` is still written and records what was achieved), kNotFinite for a non-finite
+  ///   request (`out` untouched).
   Status mix(const Scalar& T, const Vector3& M, Output& out) const noexcept {
     if (!is_finite_scalar(T) || !M.allFinite()) return Status::kNotFinite;
     using std::sqrt;
@@ -127,7 +145,9 @@ class Mixer {
   const Eigen::Matrix<Scalar, 4, N>& thrust_moment_matrix() const noexcept { return B_; }
   /// P = B^T (B B^T)^-1 (N x 4).
   const Eigen::Matrix<Scalar, N, 4>& pseudo_inverse() const noexcept { return P_; }
+  /// The per-rotor lower thrust bounds [N].
   const Vector& lower() const noexcept { return lower_; }
+  /// The per-rotor upper thrust bounds [N].
   const Vector& upper() const noexcept { return upper_; }
 
  private:
@@ -154,7 +174,8 @@ class Mixer {
 };
 
 /// A mixer for a vehicle: its rotors and the thrust bounds of its actuator
-/// (rotor_thrust_bounds: k_f W_min^2 .. k_f W_max^2, or the ThrustLimits).
+/// (rotor_thrust_bounds: k_f W_min^2 .. k_f W_max^2, or the ThrustLimits). Returns the Status
+/// of Mixer::make().
 template <typename Scalar, Actuation A, int N>
 Status make_mixer(const QuadrotorParams<Scalar, A, N>& p, Mixer<Scalar, N>& out) noexcept {
   Eigen::Matrix<Scalar, N, 1> lower;
