@@ -26,22 +26,33 @@ namespace liedyn {
 /// What the quadrotor's loads depend on besides (g, xi, t).
 template <typename Scalar, int N>
 struct RotorLoadInput {
-  using Vector = Eigen::Matrix<Scalar, N, 1>;
-  Vector thrust = Vector::Zero();      // T_i [N]
-  Vector speed = Vector::Zero();       // W_i [rad/s]
-  Vector speed_rate = Vector::Zero();  // W_i' [rad/s^2]
+  using Vector = Eigen::Matrix<Scalar, N, 1>;  ///< one value per rotor
+  Vector thrust = Vector::Zero();              ///< T_i [N]
+  Vector speed = Vector::Zero();               ///< W_i [rad/s] (zero for a thrust-level vehicle)
+  Vector speed_rate = Vector::Zero();          ///< W_i' [rad/s^2]
 };
 
+/// The quadrotor's non-conservative loads b(g, xi) + f(u) as a Forces of mechanics/forces.hpp
+/// (THEORY.md §5), in body FRD axes as a wrench (torque about the centre of mass [N m], force
+/// [N]): rotor thrust and yaw reaction (models/rotor.hpp), rotor drag (models/rotor_drag.hpp),
+/// body drag (models/body_drag.hpp) and rotor spin momentum (models/rotor_momentum.hpp), with
+/// the air-relative velocity v_air = v - R^T wind(p, t). Infallible; parameters are validated
+/// by QuadrotorParams::validate().
+/// \tparam N the number of rotors.
+/// \tparam WindT a wind model (models/wind.hpp).
 template <typename Scalar, int N, typename WindT = ConstantWind<Scalar>>
 class QuadrotorLoads {
  public:
-  using Group = SE3<Scalar>;
-  using Input = RotorLoadInput<Scalar, N>;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  using Tangent = typename Group::Tangent;
+  using Group = SE3<Scalar>;                    ///< the group of the twist and wrench
+  using Input = RotorLoadInput<Scalar, N>;      ///< the rotor state the loads depend on
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, FRD
+  using Tangent = typename Group::Tangent;      ///< twist or wrench, angular first, FRD
 
+  /// No rotors and no drag (zero loads), holding `wind`; set the vehicle with set_vehicle().
   explicit QuadrotorLoads(const WindT& wind = WindT()) noexcept
       : allocation_(Eigen::Matrix<Scalar, 6, N>::Zero()), wind_(wind) {}
+  /// The loads of the given rotors, drag, one rotor's spin inertia [kg m^2] and wind (not
+  /// validated here).
   QuadrotorLoads(const RotorArray<Scalar, N>& rotors, const RotorDragParams<Scalar>& rotor_drag,
                  const BodyDragParams<Scalar>& body_drag, const Scalar& rotor_inertia,
                  const WindT& wind) noexcept
@@ -63,7 +74,7 @@ class QuadrotorLoads {
     rotor_inertia_ = rotor_inertia;
   }
 
-  /// b + f: the sum of the four loads above at (g, xi, t) with rotor state u.
+  /// b + f: the sum of the four loads at pose g, body twist xi, time t [s] with rotor state u.
   Tangent wrench(const typename Group::Element& g, const Tangent& xi, const Input& u,
                  const Scalar& t) const noexcept {
     const Vector3 omega = Group::angular(xi);
@@ -81,8 +92,11 @@ class QuadrotorLoads {
     return Group::linear(xi) - g.R.transpose() * wind_(g.p, t);
   }
 
+  /// The rotor list.
   const RotorArray<Scalar, N>& rotors() const noexcept { return rotors_; }
+  /// The wind model.
   const WindT& wind() const noexcept { return wind_; }
+  /// The wind model, mutable (not re-validated).
   WindT& wind() noexcept { return wind_; }
 
  private:
