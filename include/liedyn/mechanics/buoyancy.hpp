@@ -1,8 +1,9 @@
-// liedyn/mechanics/buoyancy.hpp: buoyancy rho V g acting at the centre of volume s, a constant
-// inertial force F_n = -rho V g_n (NED) at body point s (THEORY.md §2, §6.5):
-//   Pi = +rho V g e3.(p + R s),  wrench (s x F_b, F_b), F_b = -rho V g R^T e3.
-// With the airship's mass convention (THEORY.md §6.1) m includes the lifting gas and rho is the
-// ambient air density, so neutral buoyancy is m = rho V.
+/// \file
+/// liedyn/mechanics/buoyancy.hpp: buoyancy rho V g acting at the centre of volume s, a constant
+/// inertial force F_n = -rho V g_n (NED) at body point s (THEORY.md §2, §6.5):
+///   Pi = +rho V g e3.(p + R s),  wrench (s x F_b, F_b), F_b = -rho V g R^T e3.
+/// With the airship's mass convention (THEORY.md §6.1) m includes the lifting gas and rho is the
+/// ambient air density, so neutral buoyancy is m = rho V.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,9 +20,11 @@ namespace liedyn {
 template <typename Group>
 class Buoyancy : public ConstantForcePotential<Group> {
  public:
-  using Scalar = typename Group::Scalar;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  /// kInvalidArgument for rho < 0 or V < 0, kNotFinite for non-finite data.
+  using Scalar = typename Group::Scalar;  ///< The scalar type of the group.
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< A 3-vector (s, g_n).
+  /// The force F_n = -rho V g_n at s. Returns kOk; kNotFinite for a non-finite rho, V, s or
+  /// g_n, else kInvalidArgument for rho < 0 or V < 0 (zero is allowed: no buoyancy); out is
+  /// untouched on failure.
   static Status make(const Scalar& rho, const Scalar& V, const Vector3& s, const Vector3& g_n,
                      Buoyancy& out) noexcept {
     if (!is_finite_scalar(rho) || !is_finite_scalar(V) || !is_finite(s) || !is_finite(g_n)) {
@@ -30,7 +33,7 @@ class Buoyancy : public ConstantForcePotential<Group> {
     if (rho < Scalar(0) || V < Scalar(0)) return Status::kInvalidArgument;
     return ConstantForcePotential<Group>::make(-(rho * V) * g_n, s, out);
   }
-  /// With standard gravity g0 e3 (NED).
+  /// With standard gravity g0 e3 (NED); the same Status values.
   static Status make(const Scalar& rho, const Scalar& V, const Vector3& s, Buoyancy& out) noexcept {
     return make(rho, V, s, ned_gravity<Scalar>(), out);
   }

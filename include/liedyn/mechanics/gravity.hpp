@@ -1,13 +1,14 @@
-// liedyn/mechanics/gravity.hpp: potentials of constant inertial forces, and uniform gravity on a
-// mass m with centre of mass at body point r (buoyancy, the same force reversed: buoyancy.hpp).
-// Frames: inertial NED (gravity acceleration +g e3), body FRD; R maps body to inertial.
-// A constant inertial force F_n applied at body point s has (THEORY.md §2, last row)
-//   Pi = -F_n . (p + R s),   wrench -g^*dPi = (s x R^T F_n, R^T F_n)   (torque about O, force).
-// Gravity: F_n = m g_n at r (Pi = -m g e3.(p + R r), wrench (m g r x Gamma, m g Gamma)).
-// Buoyancy: F_n = -rho V g_n at s (Pi = +rho V g e3.(p + R s)).
-// On SO3 (a body on a fixed pivot at O: the heavy top) only the rotational part remains:
-//   Pi = -F_n . (R s), wrench s x R^T F_n.
-// Standard gravity g0 = 9.80665 m/s^2 (3rd CGPM, 1901; ISO 80000-3).
+/// \file
+/// liedyn/mechanics/gravity.hpp: potentials of constant inertial forces, and uniform gravity on a
+/// mass m with centre of mass at body point r (buoyancy, the same force reversed: buoyancy.hpp).
+/// Frames: inertial NED (gravity acceleration +g e3), body FRD; R maps body to inertial.
+/// A constant inertial force F_n applied at body point s has (THEORY.md §2, last row)
+///   Pi = -F_n . (p + R s),   wrench -g^*dPi = (s x R^T F_n, R^T F_n)   (torque about O, force).
+/// Gravity: F_n = m g_n at r (Pi = -m g e3.(p + R r), wrench (m g r x Gamma, m g Gamma)).
+/// Buoyancy: F_n = -rho V g_n at s (Pi = +rho V g e3.(p + R s)).
+/// On SO3 (a body on a fixed pivot at O: the heavy top) only the rotational part remains:
+///   Pi = -F_n . (R s), wrench s x R^T F_n.
+/// Standard gravity g0 = 9.80665 m/s^2 (3rd CGPM, 1901; ISO 80000-3).
 #pragma once
 
 #include <Eigen/Core>
@@ -35,22 +36,29 @@ Eigen::Matrix<Scalar, 3, 1> ned_gravity() noexcept {
 template <typename Group>
 class ConstantForcePotential;
 
+/// ConstantForcePotential on SE3 (a free body): Pi = -F_n . (p + R s) [J], and the wrench on
+/// the body -g^*dPi = (s x R^T F_n, R^T F_n) (torque about O, force; body axes).
 template <typename Scalar>
 class ConstantForcePotential<SE3<Scalar>> {
  public:
-  using Group = SE3<Scalar>;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Group = SE3<Scalar>;  ///< The group: SE3.
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< A 3-vector (force, point).
+  /// F_n = 0 at s = 0 (no load).
   ConstantForcePotential() noexcept : F_n_(Vector3::Zero()), s_(Vector3::Zero()) {}
-  /// kNotFinite for a non-finite force or point.
+  /// Sets out's force F_n [N] (NED) and point s [m] (body axes, from O). Returns kOk, or
+  /// kNotFinite for a non-finite force or point (out untouched).
   static Status make(const Vector3& F_n, const Vector3& s, ConstantForcePotential& out) noexcept {
     if (!is_finite(F_n) || !is_finite(s)) return Status::kNotFinite;
     out.F_n_ = F_n;
     out.s_ = s;
     return Status::kOk;
   }
+  /// Pi(g) = -F_n . (p + R s) [J], zero when the point of application is at the inertial
+  /// origin.
   Scalar energy(const typename Group::Element& g) const noexcept {
     return -F_n_.dot(g.p + g.R * s_);
   }
+  /// g^*dPi = (-s x F_b, -F_b) with F_b = R^T F_n [N m, N]: the negated body wrench.
   typename Group::Tangent differential(const typename Group::Element& g) const noexcept {
     const Vector3 F_b = g.R.transpose() * F_n_;
     // Filled through the fixed-size views, not Group::twist: twist's comma initializer writes into
@@ -61,7 +69,9 @@ class ConstantForcePotential<SE3<Scalar>> {
     Group::linear(d) = -F_b;
     return d;
   }
+  /// The force F_n [N], inertial (NED) axes.
   const Vector3& force() const noexcept { return F_n_; }
+  /// The point of application s [m], body axes, from O.
   const Vector3& point() const noexcept { return s_; }
 
  private:
@@ -69,24 +79,32 @@ class ConstantForcePotential<SE3<Scalar>> {
   Vector3 s_;
 };
 
+/// ConstantForcePotential on SO3 (a body on a fixed pivot at O, e.g. the heavy top):
+/// Pi = -F_n . (R s) [J], and the torque on the body -g^*dPi = s x R^T F_n (body axes).
 template <typename Scalar>
 class ConstantForcePotential<SO3<Scalar>> {
  public:
-  using Group = SO3<Scalar>;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Group = SO3<Scalar>;  ///< The group: SO3.
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< A 3-vector (force, point).
+  /// F_n = 0 at s = 0 (no load).
   ConstantForcePotential() noexcept : F_n_(Vector3::Zero()), s_(Vector3::Zero()) {}
-  /// kNotFinite for a non-finite force or point.
+  /// Sets out's force F_n [N] (NED) and point s [m] (body axes, from the pivot O). Returns kOk,
+  /// or kNotFinite for a non-finite force or point (out untouched).
   static Status make(const Vector3& F_n, const Vector3& s, ConstantForcePotential& out) noexcept {
     if (!is_finite(F_n) || !is_finite(s)) return Status::kNotFinite;
     out.F_n_ = F_n;
     out.s_ = s;
     return Status::kOk;
   }
+  /// Pi(R) = -F_n . (R s) [J].
   Scalar energy(const typename Group::Element& R) const noexcept { return -F_n_.dot(R * s_); }
+  /// g^*dPi = -s x R^T F_n [N m]: the negated body torque.
   typename Group::Tangent differential(const typename Group::Element& R) const noexcept {
     return -s_.cross(R.transpose() * F_n_);
   }
+  /// The force F_n [N], inertial (NED) axes.
   const Vector3& force() const noexcept { return F_n_; }
+  /// The point of application s [m], body axes, from the pivot O.
   const Vector3& point() const noexcept { return s_; }
 
  private:
@@ -99,16 +117,17 @@ class ConstantForcePotential<SO3<Scalar>> {
 template <typename Group>
 class UniformGravity : public ConstantForcePotential<Group> {
  public:
-  using Scalar = typename Group::Scalar;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  /// kInvalidArgument for m <= 0, kNotFinite for non-finite data.
+  using Scalar = typename Group::Scalar;  ///< The scalar type of the group.
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< A 3-vector (r, g_n).
+  /// The force F_n = m g_n at r. Returns kOk; kNotFinite for a non-finite m, r or g_n, else
+  /// kInvalidArgument for m <= 0; out is untouched on failure.
   static Status make(const Scalar& m, const Vector3& r, const Vector3& g_n,
                      UniformGravity& out) noexcept {
     if (!is_finite_scalar(m) || !is_finite(r) || !is_finite(g_n)) return Status::kNotFinite;
     if (!(m > Scalar(0))) return Status::kInvalidArgument;
     return ConstantForcePotential<Group>::make(m * g_n, r, out);
   }
-  /// With standard gravity g0 e3 (NED).
+  /// With standard gravity g0 e3 (NED); the same Status values.
   static Status make(const Scalar& m, const Vector3& r, UniformGravity& out) noexcept {
     return make(m, r, ned_gravity<Scalar>(), out);
   }
