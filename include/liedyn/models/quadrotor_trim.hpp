@@ -34,15 +34,20 @@
 
 namespace liedyn {
 
+/// A trimmed level-flight point of a 4-rotor rotor-speed Quadrotor, written by
+/// QuadrotorLevelFlight::result().
 template <typename Scalar>
 struct QuadrotorTrim {
-  typename StateSpace<SE3<Scalar>, 10>::State state;
-  Eigen::Matrix<Scalar, 4, 1> input = Eigen::Matrix<Scalar, 4, 1>::Zero();  // rotor speeds
-  Scalar roll = Scalar(0);
-  Scalar pitch = Scalar(0);
+  typename StateSpace<SE3<Scalar>, 10>::State state;  ///< the steady state (motor state = command)
+  /// The commanded rotor speeds [rad/s].
+  Eigen::Matrix<Scalar, 4, 1> input = Eigen::Matrix<Scalar, 4, 1>::Zero();
+  Scalar roll = Scalar(0);   ///< phi [rad]
+  Scalar pitch = Scalar(0);  ///< theta [rad]
 };
 
-/// Hover trim at NED position p with yaw psi: Quadrotor::hover_trim, kNoSolution beyond limits.
+/// Hover trim at NED position p [m] with yaw psi [rad]: Quadrotor::hover_trim(), with its
+/// Status (kNoSolution beyond the actuator limits, kNotFinite, kNearSingular; y and u untouched
+/// unless kOk).
 template <typename Quad>
 Status quadrotor_hover_trim(const Quad& q, const typename Quad::Vector3& p,
                             const typename Quad::Scalar& psi, typename Quad::State& y,
@@ -50,16 +55,23 @@ Status quadrotor_hover_trim(const Quad& q, const typename Quad::Vector3& p,
   return q.hover_trim(p, psi, y, u);
 }
 
-/// Steady level flight TrimMap (header comment) of a 4-rotor rotor-speed Quadrotor.
+/// Steady level flight of a 4-rotor rotor-speed Quadrotor at ground speed V [m/s] and heading
+/// psi [rad], as a TrimMap for trim() of analysis/trim.hpp.
+///
+/// Unknowns z = (phi, theta, W_1..W_4): roll and pitch [rad] (R_WB = Rz(psi) Ry(theta) Rx(phi),
+/// yaw held at the heading) and the rotor speeds [rad/s], commanded = motor state (so the motor
+/// rates vanish). Operating point: omega = 0, body velocity R^T (V cos psi, V sin psi, 0) (NED).
+/// Residuals: the twist rate xi' (6). Holds a reference: the vehicle must outlive it.
 template <typename Scalar, typename WindT = ConstantWind<Scalar>>
 class QuadrotorLevelFlight {
  public:
+  /// The vehicle type.
   using Quad = Quadrotor<Scalar, Actuation::kRotorSpeed, WindT, 4>;
-  using State = typename Quad::State;
-  using Input = typename Quad::Input;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  static constexpr int kUnknowns = 6;
-  static constexpr int kResiduals = 6;
+  using State = typename Quad::State;           ///< the vehicle's state
+  using Input = typename Quad::Input;           ///< commanded rotor speeds [rad/s]
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector
+  static constexpr int kUnknowns = 6;           ///< size of z
+  static constexpr int kResiduals = 6;          ///< size of residual()
 
   /// speed V [m/s] >= 0 along heading psi [rad] at NED altitude h (p = (0, 0, -h)).
   QuadrotorLevelFlight(const Quad& q, const Scalar& speed, const Scalar& heading,
@@ -75,6 +87,9 @@ class QuadrotorLevelFlight {
     return z;
   }
 
+  /// The operating point (state y, rotor-speed commands u) of unknowns z.
+  /// \return kNotFinite for a non-finite z, speed, heading or altitude, kInvalidArgument for a
+  ///   negative speed, else kOk; y and u are written only on kOk.
   Status point(const Eigen::Matrix<Scalar, 6, 1>& z, State& y, Input& u) const noexcept {
     using std::cos;
     using std::sin;
@@ -97,6 +112,8 @@ class QuadrotorLevelFlight {
     return Status::kOk;
   }
 
+  /// The residuals: the twist rate xi' = (omega', v') [rad/s^2, m/s^2] taken from the state
+  /// derivative f (y and u unused).
   Eigen::Matrix<Scalar, 6, 1> residual(const State& y, const Input& u,
                                        const typename Quad::Space::Tangent& f) const noexcept {
     static_cast<void>(y);
@@ -104,7 +121,8 @@ class QuadrotorLevelFlight {
     return f.template segment<6>(6);
   }
 
-  /// The trim of a solved z; kNoSolution when a rotor speed is outside the motor's limits.
+  /// The trim of a solved z; the Status of point(), or kNoSolution when a rotor speed is
+  /// outside the motor's [speed_min, speed_max]; `out` is written only on kOk.
   Status result(const Eigen::Matrix<Scalar, 6, 1>& z, QuadrotorTrim<Scalar>& out) const noexcept {
     QuadrotorTrim<Scalar> r;
     const Status s = point(z, r.state, r.input);
