@@ -28,12 +28,19 @@
 
 namespace liedyn {
 
+/// Buoyancy rho(H) V g0 at the centre of volume (CV, the body origin) with the density of an
+/// Atmosphere at the CV's geopotential altitude H = H0 - p_z, as a Potential on SE3
+/// (mechanics/potential.hpp): Pi_b(g) = V (p(H) - p(H0)), exact because the atmosphere's
+/// pressure is hydrostatic, so energy is conserved. Its wrench is the upward (-e3, NED) force
+/// rho V g0 at the CV, no moment (THEORY.md §2). Neglected: the centre-of-buoyancy shift by the
+/// density gradient across the hull, and gas expansion (V constant).
 template <typename Scalar>
 class AtmosphericBuoyancy {
  public:
-  using Group = SE3<Scalar>;
-  using Real = RealOf<Scalar>;
+  using Group = SE3<Scalar>;    ///< the configuration group
+  using Real = RealOf<Scalar>;  ///< the real type of Scalar
 
+  /// The standard atmosphere, V = 1 m^3, H0 = 0; build a real one with make().
   AtmosphericBuoyancy() noexcept = default;
   /// volume V [m^3] > 0 at the CV (= O), NED origin at geopotential altitude H0 [m'].
   /// kNotFinite / kInvalidArgument (V <= 0) on bad data; `out` untouched.
@@ -62,7 +69,8 @@ class AtmosphericBuoyancy {
   Scalar energy(const typename Group::Element& g) const noexcept {
     return V_ * (atmosphere_.pressure(altitude(g)) - p_H0_);
   }
-  /// g^*dPi_b = (0, rho(H) V g0 R^T e3).
+  /// The left-trivialised differential g^*dPi_b = (0, rho(H) V g0 R^T e3) [N m, N], body
+  /// axes (the wrench is its negative).
   typename Group::Tangent differential(const typename Group::Element& g) const noexcept {
     const Scalar lift = density(g) * V_ * Scalar(kStandardGravity<Scalar>);
     typename Group::Tangent d;
@@ -70,8 +78,11 @@ class AtmosphericBuoyancy {
     return d;
   }
 
+  /// The atmosphere whose density it uses.
   const Atmosphere<Scalar>& atmosphere() const noexcept { return atmosphere_; }
+  /// The displaced volume V [m^3].
   const Scalar& volume() const noexcept { return V_; }
+  /// H0, the geopotential altitude of the NED origin [m'].
   const Scalar& origin_altitude() const noexcept { return H0_; }
 
  private:

@@ -14,9 +14,12 @@
 
 namespace liedyn {
 
+/// Quadratic parasitic drag of the airframe at the centre of mass, as in RotorPy (PARAMETERS.md
+/// §1: rotorpy/vehicles/multirotor.py l.346): D = -|v_air| diag(c_x, c_y, c_z) v_air [N], body
+/// FRD axes, no moment; c = 1/2 rho C_D A per axis. Zero by default (no drag).
 template <typename Scalar>
 struct BodyDragParams {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, FRD
   /// (c_x, c_y, c_z) [N/(m/s)^2], body axes.
   Vector3 coefficients = Vector3::Zero();
 

@@ -19,9 +19,10 @@ namespace liedyn {
 /// A steady, uniform wind (NED) [m/s].
 template <typename Scalar>
 struct ConstantWind {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Vector3 velocity = Vector3::Zero();
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, NED
+  Vector3 velocity = Vector3::Zero();           ///< air velocity, NED [m/s] (direction moved TO)
 
+  /// The air velocity [m/s] (NED), the same at every position and time.
   Vector3 operator()(const Vector3& /*p_n*/, const Scalar& /*t*/) const noexcept {
     return velocity;
   }
@@ -31,11 +32,13 @@ struct ConstantWind {
   }
 };
 
-/// Wind from a callable `fn(p_n, t) noexcept -> Vector3` (gusts, shear, turbulence tables).
+/// Wind from a callable `fn(p_n, t) noexcept -> Vector3` (gusts, shear, turbulence tables):
+/// the air velocity [m/s] in NED (the direction the air moves TO) at the NED position p_n [m]
+/// and time t [s]. The callable's noexcept and return type are checked at compile time.
 template <typename Scalar, typename Fn>
 class WindField {
  public:
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, NED
   static_assert(noexcept(std::declval<const Fn&>()(std::declval<const Vector3&>(),
                                                     std::declval<const Scalar&>())),
                 "WindField: the callable must be noexcept: fn(p_n, t) noexcept -> Vector3");
@@ -45,7 +48,9 @@ class WindField {
                                       Vector3>,
                 "WindField: the callable must return a 3-vector (NED, m/s)");
   WindField() = default;
+  /// The field of the callable fn (copied).
   explicit WindField(const Fn& fn) noexcept : fn_(fn) {}
+  /// The air velocity fn(p_n, t) [m/s] (NED) at NED position p_n [m] and time t [s].
   Vector3 operator()(const Vector3& p_n, const Scalar& t) const noexcept { return fn_(p_n, t); }
   /// Always kOk (the field is checked where it is sampled: a non-finite value makes the
   /// model's derivative non-finite, which the integrator reports).
