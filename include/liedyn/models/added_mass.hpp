@@ -43,9 +43,9 @@ namespace liedyn {
 /// Lamb's coefficients of a prolate spheroid: axial k1, transverse k2, rotational k'.
 template <typename Scalar>
 struct LambCoefficients {
-  Scalar k1;
-  Scalar k2;
-  Scalar k_prime;
+  Scalar k1;       ///< axial added-mass coefficient [-]
+  Scalar k2;       ///< transverse added-mass coefficient [-]
+  Scalar k_prime;  ///< rotational added-inertia coefficient [-]
 };
 
 namespace added_mass_detail {

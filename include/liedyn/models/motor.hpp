@@ -19,15 +19,19 @@
 
 namespace liedyn {
 
+/// First-order rotor-speed dynamics with separate time constants for speeding up and slowing
+/// down, and speed limits (the RotorS motor model, PARAMETERS.md §2): W_c = clamp(W_cmd, W_min,
+/// W_max), W' = (W_c - W) / tau, tau = tau_up when W_c > W, tau_down otherwise. Speeds in
+/// rad/s, times in s.
 template <typename Scalar>
 struct MotorParams {
   /// Time constant when the commanded speed is above the current one [s].
   Scalar tau_up = Scalar(0.02);
   /// Time constant when the commanded speed is below the current one [s].
   Scalar tau_down = Scalar(0.02);
-  /// Speed limits [rad/s], 0 <= speed_min < speed_max.
+  /// Lower speed limit [rad/s], 0 <= speed_min < speed_max.
   Scalar speed_min = Scalar(0);
-  Scalar speed_max = Scalar(1000);
+  Scalar speed_max = Scalar(1000);  ///< upper speed limit [rad/s]
 
   /// kNotFinite for non-finite data; kInvalidArgument unless tau_up, tau_down > 0 and
   /// 0 <= speed_min < speed_max.

@@ -37,9 +37,12 @@
 
 namespace liedyn {
 
+/// One rotor of a multirotor, body FRD axes, origin at the centre of mass: it pushes with
+/// thrust T >= 0 along -e3 body ("up") and its wrench on the body (torque about the centre of
+/// mass, force) is (s x (-T e3) - spin kappa T e3, -T e3) (THEORY.md §5).
 template <typename Scalar>
 struct Rotor {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, FRD
   /// Hub position s_i from the centre of mass, body FRD axes [m].
   Vector3 position = Vector3::Zero();
   /// +1: turns positively about +z body (clockwise seen from above); -1: counter-clockwise.

@@ -21,6 +21,10 @@
 
 namespace liedyn {
 
+/// Rotor drag ("H-force") H_i = -|W_i| diag(k_d, k_d, k_z) v_i at each hub, v_i the hub's
+/// air-relative velocity in body axes, as in RotorPy (PARAMETERS.md §1: multirotor.py l.338,
+/// l.348) and RotorS (PARAMETERS.md §2: gazebo_motor_model.cpp l.440-451; k_z = 0 there).
+/// Zero by default (no rotor drag).
 template <typename Scalar>
 struct RotorDragParams {
   /// In-plane coefficient [N/((rad/s)(m/s))].
