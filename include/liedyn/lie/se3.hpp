@@ -196,7 +196,7 @@ struct SE3 {
   }
 
   /// The right (body) Jacobian Jr(xi) = [[Jr(w), 0], [Q(-w, -v), Jr(w)]]: exp(xi + d) ~
-  /// exp(xi) exp(Jr(xi) d) to first order in d (Q: Barfoot17, Eq. 7.86; see the file).
+  /// exp(xi) exp(Jr(xi) d) to first order in d. Q: Barfoot17, Eq. 7.86 (see the file).
   static Matrix right_jacobian(const Tangent& xi) noexcept { return jacobian(-xi); }
   /// The left Jacobian Jl(xi) = [[Jl(w), 0], [Q(w, v), Jl(w)]] = Jr(-xi):
   /// exp(xi + d) ~ exp(Jl(xi) d) exp(xi).

@@ -78,8 +78,8 @@ struct StateSpace {
     out.template tail<N>() = k.template tail<N>();
     return out;
   }
-  /// True when x is finite and g is on the group within `tol` (Group::is_valid), e.g.
-  /// tol = Tolerance<Scalar>::kOnGroup.
+  /// True when x is finite and g is on the group within `tol` (Group::is_valid). A typical
+  /// tol is Tolerance<Scalar>::kOnGroup.
   static bool is_valid(const State& y, const Real& tol) noexcept {
     return is_finite(y.x) && Group::is_valid(y.g, tol);
   }

@@ -175,7 +175,7 @@ class ForceSum {
   const auto& term() const noexcept {
     return std::get<I>(terms_);
   }
-  /// The I-th term, writable (e.g. to update a parameter in place).
+  /// The I-th term, writable (to update a parameter in place).
   template <std::size_t I>
   auto& term() noexcept {
     return std::get<I>(terms_);

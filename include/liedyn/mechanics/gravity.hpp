@@ -79,7 +79,7 @@ class ConstantForcePotential<SE3<Scalar>> {
   Vector3 s_;
 };
 
-/// ConstantForcePotential on SO3 (a body on a fixed pivot at O, e.g. the heavy top):
+/// ConstantForcePotential on SO3 (a body on a fixed pivot at O, such as the heavy top):
 /// Pi = -F_n . (R s) [J], and the torque on the body -g^*dPi = s x R^T F_n (body axes).
 template <typename Scalar>
 class ConstantForcePotential<SO3<Scalar>> {

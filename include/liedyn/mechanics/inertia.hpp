@@ -1,12 +1,13 @@
-// liedyn/mechanics/inertia.hpp: the constant inertia I : g -> g* of Definition 2 (seed), an SPD
-// dim x dim matrix, checked and factorised once when built; apply() is I xi and solve() is
-// I^-1 mu, one small matrix-vector product each, no allocation.
-// Conventions: angular-first (torque, force) covectors and (omega, v) twists (THEORY.md §0).
-// Builders (THEORY.md §6.2, correcting the seed's sign, error E1):
-//   SE3 rigid body about an origin O, centre of mass at body offset r from O:
-//     I_RB = [[J_O, m hat(r)], [-m hat(r), m I3]],  J_O = Jc + m (r^T r I3 - r r^T)
-//   at the centre of mass (r = 0): diag(Jc, m I3);  SO3: J;  plus a symmetric added mass I_A.
-// Every builder returns a Status and writes its output only on kOk.
+/// \file
+/// liedyn/mechanics/inertia.hpp: the constant inertia I : g -> g* of Definition 2 (seed), an SPD
+/// dim x dim matrix, checked and factorised once when built; apply() is I xi and solve() is
+/// I^-1 mu, one small matrix-vector product each, no allocation.
+/// Conventions: angular-first (torque, force) covectors and (omega, v) twists (THEORY.md §0).
+/// Builders (THEORY.md §6.2, correcting the seed's sign, error E1):
+///   SE3 rigid body about an origin O, centre of mass at body offset r from O:
+///     I_RB = [[J_O, m hat(r)], [-m hat(r), m I3]],  J_O = Jc + m (r^T r I3 - r r^T)
+///   at the centre of mass (r = 0): diag(Jc, m I3);  SO3: J;  plus a symmetric added mass I_A.
+/// Every builder returns a Status and writes its output only on kOk.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -20,13 +21,18 @@
 
 namespace liedyn {
 
+/// The constant inertia I: a symmetric positive definite dim x dim matrix on Group (SO3: J
+/// [kg m^2]; SE3: blocks [[kg m^2, kg m], [kg m, kg]] in the angular-first order), with I^-1
+/// stored alongside. apply() maps a body twist (omega, v) to the body momentum (angular about
+/// O, linear); solve() maps a wrench (torque, force) back. Build it with make() (or
+/// rigid_body_inertia(), rotational_inertia()), which checks the matrix and returns a Status.
 template <typename Group>
 class Inertia {
  public:
-  using Scalar = typename Group::Scalar;
-  using Real = RealOf<Scalar>;
-  using Matrix = typename Group::Matrix;
-  using Tangent = typename Group::Tangent;
+  using Scalar = typename Group::Scalar;  ///< The scalar type of the group.
+  using Real = RealOf<Scalar>;  ///< The underlying real type (tolerances).
+  using Matrix = typename Group::Matrix;  ///< A dim x dim matrix (I or I^-1).
+  using Tangent = typename Group::Tangent;  ///< A twist, or a momentum / wrench covector.
 
   /// The identity inertia (a valid object; build real ones with make()).
   Inertia() noexcept : I_(Matrix::Identity()), I_inv_(Matrix::Identity()) {}
