@@ -1,26 +1,27 @@
-// liedyn/analysis/discretize.hpp: the discrete-time linearisation (A_d, B_d) of one step of a
-// fixed-step integrator about an operating point, in the local coordinates of
-// analysis/linearize.hpp, by central finite differences through the integrator's step.
-//
-// With Phi(y, u) = Method<System>::step(s, y, u, t, dt) (the input held over the step, the
-// default of every method) and the reference step y1 = Phi(y0, u0):
-//   delta_1(delta, du) = (log(g1^-1 g(delta, du)), x(delta, du) - x1),
-//   (g, x)(delta, du) = Phi((g0 exp(delta_g), x0 + delta_x), u0 + du),
-//   A_d = d(delta_1)/d(delta),   B_d = d(delta_1)/d(du)   at 0,
-// so delta_{k+1} ~ A_d delta_k + B_d du_k. About an equilibrium (y1 = y0 up to the integrator's
-// error) A_d ~ exp(A dt) and B_d ~ the zero-order-hold int_0^dt exp(A s) ds B of the continuous
-// (A, B) of linearize / linearize_autodiff, to the method's order (O(dt^(p+1)) per step).
-//
-// Why finite differences and not autodiff: the integrators static_assert is_system_v<System>,
-// which is false at an autodiff scalar (AutoDiffScalar's copy constructor is not noexcept and
-// derivative() takes t by value), so AD cannot flow through Method<System>::step without a
-// change to integrate/. Column j by (delta_1(+h e_j) - delta_1(-h e_j)) / (2 h), h as in
-// linearize.hpp (step * max(1, |x0_j|) on the vector part, step on delta_g and du); error
-// O(h^2) + eps/h, about 1e-10 relative in double.
-//
-// Errors: the Status of the reference step (bad state, input, t or dt: the integrator's own
-// checks) or of a perturbed step; kInvalidArgument for step <= 0; kNotFinite for a non-finite
-// Jacobian. A_d and B_d are written only on kOk.
+/// \file
+/// liedyn/analysis/discretize.hpp: the discrete-time linearisation (A_d, B_d) of one step of a
+/// fixed-step integrator about an operating point, in the local coordinates of
+/// analysis/linearize.hpp, by central finite differences through the integrator's step.
+///
+/// With Phi(y, u) = Method<System>::step(s, y, u, t, dt) (the input held over the step, the
+/// default of every method) and the reference step y1 = Phi(y0, u0):
+///   delta_1(delta, du) = (log(g1^-1 g(delta, du)), x(delta, du) - x1),
+///   (g, x)(delta, du) = Phi((g0 exp(delta_g), x0 + delta_x), u0 + du),
+///   A_d = d(delta_1)/d(delta),   B_d = d(delta_1)/d(du)   at 0,
+/// so delta_{k+1} ~ A_d delta_k + B_d du_k. About an equilibrium (y1 = y0 up to the integrator's
+/// error) A_d ~ exp(A dt) and B_d ~ the zero-order-hold int_0^dt exp(A s) ds B of the continuous
+/// (A, B) of linearize / linearize_autodiff, to the method's order (O(dt^(p+1)) per step).
+///
+/// Why finite differences and not autodiff: the integrators static_assert is_system_v<System>,
+/// which is false at an autodiff scalar (AutoDiffScalar's copy constructor is not noexcept and
+/// derivative() takes t by value), so AD cannot flow through Method<System>::step without a
+/// change to integrate/. Column j by (delta_1(+h e_j) - delta_1(-h e_j)) / (2 h), h as in
+/// linearize.hpp (step * max(1, |x0_j|) on the vector part, step on delta_g and du); error
+/// O(h^2) + eps/h, about 1e-10 relative in double.
+///
+/// Errors: the Status of the reference step (bad state, input, t or dt: the integrator's own
+/// checks) or of a perturbed step; kInvalidArgument for step <= 0; kNotFinite for a non-finite
+/// Jacobian. A_d and B_d are written only on kOk.
 #pragma once
 
 #include <type_traits>
@@ -47,7 +48,10 @@ typename Space::Tangent local_error(const typename Space::State& y1,
 }  // namespace discretize_detail
 
 /// A_d and B_d of one step of Method<System> of length dt at (y0, u0, t), the input perturbed
-/// by `map` (an InputMap of linearize.hpp; header comment).
+/// by `map` (an InputMap of linearize.hpp; header comment). Returns kOk; kInvalidArgument for
+/// options.step <= 0; the Status of the reference step or of a perturbed step (the method's
+/// own checks of state, input, t and dt); kNotFinite for a non-finite entry of A_d or B_d.
+/// A_d and B_d are written only on kOk.
 template <template <typename> class Method, typename System, typename InputMap>
 Status discretize(
     const System& s,

@@ -1,29 +1,30 @@
-// liedyn/analysis/linearize.hpp: the linearisation of any System about an operating point
-// (y0, u0) by central finite differences in local coordinates (another header may add an
-// autodiff variant with the same signature).
-//
-// Local coordinates: delta = (delta_g, delta_x) in R^(dim), the state y(delta) =
-// (g0 exp(delta_g), x0 + delta_x), i.e. delta_g = log(g0^-1 g). The linearised dynamics are those
-// of the error relative to the REFERENCE motion of the operating point, g_ref(t) =
-// g0 exp(t k_g0), x_ref(t) = x0 + t k_x0, (k_g0, k_x0) = derivative(y0, u0, t0): with
-// E = g_ref^-1 g = exp(delta_g),
-//   delta_g' = Jr(delta_g)^-1 (k_g(y) - Ad_{exp(-delta_g)} k_g0),   delta_x' = k_x(y) - k_x0
-// (from E^-1 E' = k_g - Ad_{E^-1} k_g0 and E^-1 d/dt exp(delta) = Jr(delta) delta'). At an
-// equilibrium (k_g0 = 0, hover) g_ref = g0, so delta_g = log(g_trim^-1 g) exactly; about a steady
-// motion (k_x0 = 0, level flight) the A block on delta_g includes -ad_{k_g0}. Then
-//   A = d(delta')/d(delta) at delta = 0,   B = d(delta')/d(du) at du = 0,
-// column j by (F(+h_j e_j) - F(-h_j e_j)) / (2 h_j), h_j = step * max(1, |x0_j|) on the vector
-// part and step on delta_g and du (step = eps^(1/3) by default; the error is O(h^2) plus
-// eps/h rounding, about 1e-10 relative in double, STYLE.md §6).
-//
-// Inputs. linearize(s, y0, u0, t, A) gives A only. For B the input must be perturbed along
-// coordinates: an InputMap has
-//   static constexpr int kInputs = M;
-//   Input operator()(const Input& u0, const Eigen::Matrix<Scalar, M, 1>& du) const noexcept;
-// and for an Eigen-vector Input, linearize(s, y0, u0, t, A, B) uses u0 + du.
-// Errors: kNotFinite / kNotOnManifold for a bad state, the Status of check_input for a bad
-// input, kNotFinite when a derivative is not finite, kInvalidArgument for step <= 0; A, B are
-// written only on kOk.
+/// \file
+/// liedyn/analysis/linearize.hpp: the linearisation of any System about an operating point
+/// (y0, u0) by central finite differences in local coordinates (another header may add an
+/// autodiff variant with the same signature).
+///
+/// Local coordinates: delta = (delta_g, delta_x) in R^(dim), the state y(delta) =
+/// (g0 exp(delta_g), x0 + delta_x), i.e. delta_g = log(g0^-1 g). The linearised dynamics are those
+/// of the error relative to the REFERENCE motion of the operating point, g_ref(t) =
+/// g0 exp(t k_g0), x_ref(t) = x0 + t k_x0, (k_g0, k_x0) = derivative(y0, u0, t0): with
+/// E = g_ref^-1 g = exp(delta_g),
+///   delta_g' = Jr(delta_g)^-1 (k_g(y) - Ad_{exp(-delta_g)} k_g0),   delta_x' = k_x(y) - k_x0
+/// (from E^-1 E' = k_g - Ad_{E^-1} k_g0 and E^-1 d/dt exp(delta) = Jr(delta) delta'). At an
+/// equilibrium (k_g0 = 0, hover) g_ref = g0, so delta_g = log(g_trim^-1 g) exactly; about a steady
+/// motion (k_x0 = 0, level flight) the A block on delta_g includes -ad_{k_g0}. Then
+///   A = d(delta')/d(delta) at delta = 0,   B = d(delta')/d(du) at du = 0,
+/// column j by (F(+h_j e_j) - F(-h_j e_j)) / (2 h_j), h_j = step * max(1, |x0_j|) on the vector
+/// part and step on delta_g and du (step = eps^(1/3) by default; the error is O(h^2) plus
+/// eps/h rounding, about 1e-10 relative in double, STYLE.md §6).
+///
+/// Inputs. linearize(s, y0, u0, t, A) gives A only. For B the input must be perturbed along
+/// coordinates: an InputMap has
+///   static constexpr int kInputs = M;
+///   Input operator()(const Input& u0, const Eigen::Matrix<Scalar, M, 1>& du) const noexcept;
+/// and for an Eigen-vector Input, linearize(s, y0, u0, t, A, B) uses u0 + du.
+/// Errors: kNotFinite / kNotOnManifold for a bad state, the Status of check_input for a bad
+/// input, kNotFinite when a derivative is not finite, kInvalidArgument for step <= 0; A, B are
+/// written only on kOk.
 #pragma once
 
 #include <type_traits>
@@ -38,9 +39,10 @@
 
 namespace liedyn {
 
+/// Settings of linearize() and discretize(): the finite-difference step.
 template <typename Scalar>
 struct LinearizeOptions {
-  using Real = RealOf<Scalar>;
+  using Real = RealOf<Scalar>;  ///< The underlying real type of Scalar.
   /// Relative finite-difference step (header comment).
   Real step = Tolerance<Scalar>::kCbrtEps;
 };
@@ -48,7 +50,8 @@ struct LinearizeOptions {
 /// The InputMap of an Eigen-vector Input: u0 + du.
 template <typename Input>
 struct AdditiveInputMap {
-  static constexpr int kInputs = Input::RowsAtCompileTime;
+  static constexpr int kInputs = Input::RowsAtCompileTime;  ///< M, the size of du (and of u).
+  /// u0 + du, in the Input's own units.
   template <typename Derived>
   Input operator()(const Input& u0, const Eigen::MatrixBase<Derived>& du) const noexcept {
     return u0 + du;
@@ -89,7 +92,11 @@ Status check_point(const System& s,
 
 }  // namespace linearize_detail
 
-/// A = d(delta')/d(delta) at (y0, u0, t) (header comment).
+/// A = d(delta')/d(delta) at (y0, u0, t) (header comment), in the local coordinates
+/// delta = (delta_g, delta_x) (body-side, right: g = g0 exp(delta_g)). Returns kOk;
+/// kInvalidArgument for options.step <= 0; the Status of check_state (kNotFinite,
+/// kNotOnManifold) for a bad y0; the Status of check_input for a bad u0; kNotFinite when the
+/// derivative at (y0, u0) or an entry of A is not finite. A is written only on kOk.
 template <typename System>
 Status linearize(const System& s,
                  const typename System::Space::State& y0,
@@ -129,6 +136,9 @@ Status linearize(const System& s,
 }
 
 /// A and B = d(delta')/d(du) at (y0, u0, t), the input perturbed by `map` (header comment).
+/// The Status values of the overload for A alone, plus the Status of check_input for a
+/// perturbed input and kNotFinite for a non-finite entry of B. A and B are written only on
+/// kOk.
 template <typename System, typename InputMap>
 Status linearize(const System& s,
                  const typename System::Space::State& y0,

@@ -1,35 +1,40 @@
-// liedyn/analysis/linearize_autodiff.hpp: the linearisation of analysis/linearize.hpp, exact to
-// rounding, by forward-mode automatic differentiation (Eigen::AutoDiffScalar with a fixed-size
-// derivative vector: no allocation) flowing through the groups, the mechanics, the model and its
-// forces.
-//
-// Same local coordinates and same meaning of A and B as linearize.hpp (it calls the same
-// linearize_detail::error_rate, at the autodiff scalar): delta = (delta_g, delta_x),
-// y(delta) = (g0 exp(delta_g), x0 + delta_x), the error rate relative to the reference motion of
-// (y0, u0), A = d(delta')/d(delta), B = d(delta')/d(du) at 0. So FD and AD agree to the FD error.
-//
-// The System is a template on its scalar, so the caller names it as a template and says how to
-// build it at any scalar:
-//
-//   template <typename S> using Quad = Quadrotor<S>;
-//   const auto build = [](auto& out) {             // out: a Quad<S> for some scalar S
-//     using S = typename std::decay_t<decltype(out)>::Scalar;
-//     return std::decay_t<decltype(out)>::make(hummingbird<S>(), out);
-//   };
-//   Eigen::Matrix<double, 16, 16> A; Eigen::Matrix<double, 16, 4> B;
-//   Status s = linearize_autodiff<Quad>(build, y0, u0, t, A, B);
-//
-// The factory is called once per linearize call with a SystemAt<AD> (AD the autodiff scalar); its
-// parameters are typically a preset instantiated at that scalar (presets are templated on it).
-// Inputs: for an Eigen-vector Input, du is added (u0.cast<AD>() + du); otherwise an AD input map
-//   static constexpr int kInputs = M;
-//   template <typename S> SystemAt<S>::Input operator()(const SystemAt<Real>::Input& u0,
-//                                                       const Eigen::Matrix<S, M, 1>& du) const;
-// builds the perturbed input at the autodiff scalar (AutodiffAdditiveInputMap is the vector one).
-// One evaluation of derivative() at AD = AutoDiffScalar<Matrix<Real, n + M, 1>> gives A and B.
-// Errors: the factory's Status; kNotFinite / kNotOnManifold for a bad state; the Status of
-// check_input for a bad input; kNotFinite when the derivative or a Jacobian entry is not finite.
-// A, B written only on kOk.
+/// \file
+/// liedyn/analysis/linearize_autodiff.hpp: the linearisation of analysis/linearize.hpp, exact to
+/// rounding, by forward-mode automatic differentiation (Eigen::AutoDiffScalar with a fixed-size
+/// derivative vector: no allocation) flowing through the groups, the mechanics, the model and its
+/// forces.
+///
+/// Same local coordinates and same meaning of A and B as linearize.hpp (it calls the same
+/// linearize_detail::error_rate, at the autodiff scalar): delta = (delta_g, delta_x),
+/// y(delta) = (g0 exp(delta_g), x0 + delta_x), the error rate relative to the reference motion of
+/// (y0, u0), A = d(delta')/d(delta), B = d(delta')/d(du) at 0. So FD and AD agree to the FD error.
+///
+/// The System is a template on its scalar, so the caller names it as a template and says how to
+/// build it at any scalar:
+///
+/// \code
+///   template <typename S> using Quad = Quadrotor<S>;
+///   const auto build = [](auto& out) {             // out: a Quad<S> for some scalar S
+///     using S = typename std::decay_t<decltype(out)>::Scalar;
+///     return std::decay_t<decltype(out)>::make(hummingbird<S>(), out);
+///   };
+///   Eigen::Matrix<double, 16, 16> A; Eigen::Matrix<double, 16, 4> B;
+///   Status s = linearize_autodiff<Quad>(build, y0, u0, t, A, B);
+/// \endcode
+///
+/// The factory is called once per linearize call with a SystemAt<AD> (AD the autodiff scalar); its
+/// parameters are typically a preset instantiated at that scalar (presets are templated on it).
+/// Inputs: for an Eigen-vector Input, du is added (u0.cast<AD>() + du); otherwise an AD input map
+/// \code
+///   static constexpr int kInputs = M;
+///   template <typename S> SystemAt<S>::Input operator()(const SystemAt<Real>::Input& u0,
+///                                                       const Eigen::Matrix<S, M, 1>& du) const;
+/// \endcode
+/// builds the perturbed input at the autodiff scalar (AutodiffAdditiveInputMap is the vector one).
+/// One evaluation of derivative() at AD = AutoDiffScalar<Matrix<Real, n + M, 1>> gives A and B.
+/// Errors: the factory's Status; kNotFinite / kNotOnManifold for a bad state; the Status of
+/// check_input for a bad input; kNotFinite when the derivative or a Jacobian entry is not finite.
+/// A, B written only on kOk.
 #pragma once
 
 #include <type_traits>
@@ -52,7 +57,8 @@ using AutodiffScalar = Eigen::AutoDiffScalar<Eigen::Matrix<Real, K, 1>>;
 /// The AD input map of an Eigen-vector Input: u0 (cast) + du.
 template <int M>
 struct AutodiffAdditiveInputMap {
-  static constexpr int kInputs = M;
+  static constexpr int kInputs = M;  ///< M, the size of du (and of u).
+  /// u0 cast to the scalar S, plus du: the input at the autodiff scalar.
   template <typename Real, typename S>
   Eigen::Matrix<S, M, 1> operator()(const Eigen::Matrix<Real, M, 1>& u0,
                                     const Eigen::Matrix<S, M, 1>& du) const noexcept {
@@ -117,8 +123,11 @@ struct IsVectorInput<Input, std::void_t<decltype(Input::RowsAtCompileTime)>> : s
 }  // namespace autodiff_detail
 
 /// A and B = d(delta')/d(du) at (y0, u0, t) by autodiff, the input perturbed by the AD input
-/// map `map` (header comment). SystemAt<S>: the System at scalar S; build(SystemAt<AD>&) ->
-/// Status constructs it.
+/// map `map` (header comment). `SystemAt<S>`: the System at scalar S; `build(SystemAt<AD>&)`
+/// -> Status constructs it. Returns kOk; the Status of check_state (kNotFinite,
+/// kNotOnManifold) for a bad y0; kNotFinite for a non-finite t; the factory's Status; the
+/// Status of check_input for a bad input; kNotFinite when the derivative at (y0, u0) or an
+/// entry of A or B is not finite. A and B are written only on kOk.
 template <template <typename> class SystemAt, typename Real = double, typename Factory,
           typename InputMap>
 Status linearize_autodiff(

@@ -1,33 +1,34 @@
-// liedyn/analysis/trim.hpp: trim (steady-state) solvers for any System, by a damped Newton
-// (Levenberg-Marquardt) iteration with a central finite-difference Jacobian. Fixed sizes, no
-// allocation, noexcept.
-//
-// Two layers:
-// 1. solve_trim(problem, z, options, report): find z in R^N with r(z) = 0, r in R^M (M >= N;
-//    M > N is solved in the least-squares sense and succeeds only if the residual still falls
-//    below the tolerance). A TrimProblem has
-//      using Scalar = ...;
-//      static constexpr int kUnknowns = N, kResiduals = M;
-//      Status residual(const Eigen::Matrix<Scalar, N, 1>& z,
-//                      Eigen::Matrix<Scalar, M, 1>& r) const noexcept;
-// 2. trim(system, map, t, z, options, report): the TrimProblem of a System. A TrimMap says how
-//    the unknowns parametrise an operating point and which derivative components must vanish:
-//      static constexpr int kUnknowns = N, kResiduals = M;
-//      Status point(const Eigen::Matrix<Scalar, N, 1>& z, State& y, Input& u) const noexcept;
-//      Eigen::Matrix<Scalar, M, 1> residual(const State& y, const Input& u,
-//                                           const typename Space::Tangent& f) const noexcept;
-//    with f = system.derivative(y, u, t). For a steady motion the residual is (a part of) the
-//    vector part of f (the twist and actuator rates); the group part is the body velocity and
-//    need not vanish. steady_residual(f) returns that vector part.
-//
-// Iteration: J_j = (r(z + h_j e_j) - r(z - h_j e_j)) / (2 h_j), h_j = step * max(1, |z_j|)
-// (step = eps^(1/3) by default, STYLE.md §6); then (J^T J + lambda diag(J^T J)) dz = -J^T r,
-// accepted when ||r||_2 decreases (lambda /= 10), else lambda *= 10 and retried; near a regular
-// root lambda -> 0 and the step is Newton's. Stops when max_i |r_i| <= residual_tolerance
-// (kOk), or when no step decreases ||r||, the step is below eps (1 + ||z||), or max_iterations
-// is reached (kNoSolution: no trim found from this start - for a square, regular problem that
-// usually means none exists). A residual evaluation that fails returns its Status; z is written
-// only on kOk, report always.
+/// \file
+/// liedyn/analysis/trim.hpp: trim (steady-state) solvers for any System, by a damped Newton
+/// (Levenberg-Marquardt) iteration with a central finite-difference Jacobian. Fixed sizes, no
+/// allocation, noexcept.
+///
+/// Two layers:
+/// 1. solve_trim(problem, z, options, report): find z in R^N with r(z) = 0, r in R^M (M >= N;
+///    M > N is solved in the least-squares sense and succeeds only if the residual still falls
+///    below the tolerance). A TrimProblem has
+///      using Scalar = ...;
+///      static constexpr int kUnknowns = N, kResiduals = M;
+///      Status residual(const Eigen::Matrix<Scalar, N, 1>& z,
+///                      Eigen::Matrix<Scalar, M, 1>& r) const noexcept;
+/// 2. trim(system, map, t, z, options, report): the TrimProblem of a System. A TrimMap says how
+///    the unknowns parametrise an operating point and which derivative components must vanish:
+///      static constexpr int kUnknowns = N, kResiduals = M;
+///      Status point(const Eigen::Matrix<Scalar, N, 1>& z, State& y, Input& u) const noexcept;
+///      Eigen::Matrix<Scalar, M, 1> residual(const State& y, const Input& u,
+///                                           const typename Space::Tangent& f) const noexcept;
+///    with f = system.derivative(y, u, t). For a steady motion the residual is (a part of) the
+///    vector part of f (the twist and actuator rates); the group part is the body velocity and
+///    need not vanish. steady_residual(f) returns that vector part.
+///
+/// Iteration: J_j = (r(z + h_j e_j) - r(z - h_j e_j)) / (2 h_j), h_j = step * max(1, |z_j|)
+/// (step = eps^(1/3) by default, STYLE.md §6); then (J^T J + lambda diag(J^T J)) dz = -J^T r,
+/// accepted when ||r||_2 decreases (lambda /= 10), else lambda *= 10 and retried; near a regular
+/// root lambda -> 0 and the step is Newton's. Stops when max_i |r_i| <= residual_tolerance
+/// (kOk), or when no step decreases ||r||, the step is below eps (1 + ||z||), or max_iterations
+/// is reached (kNoSolution: no trim found from this start - for a square, regular problem that
+/// usually means none exists). A residual evaluation that fails returns its Status; z is written
+/// only on kOk, report always.
 #pragma once
 
 #include <cmath>
@@ -42,17 +43,20 @@
 
 namespace liedyn {
 
+/// Settings of solve_trim() and trim(); the defaults derive from the scalar's epsilon.
+/// Checked by validate() at the start of every solve.
 template <typename Scalar>
 struct TrimOptions {
-  using Real = RealOf<Scalar>;
-  int max_iterations = 100;
+  using Real = RealOf<Scalar>;  ///< The underlying real type of Scalar.
+  int max_iterations = 100;  ///< Most Jacobians formed (Levenberg-Marquardt iterations), >= 1.
   /// Success when max_i |r_i| is at most this (in the residual's units).
   Real residual_tolerance = Tolerance<Scalar>::kSqrtEps;
   /// Relative finite-difference step: h_j = step * max(1, |z_j|).
   Real step = Tolerance<Scalar>::kCbrtEps;
   /// Initial Levenberg-Marquardt damping lambda.
   Real initial_damping = Real(1) / Real(1024);
-  /// kInvalidArgument for max_iterations < 1 or a non-positive tolerance, step or damping.
+  /// kOk, or kInvalidArgument for max_iterations < 1 or a non-positive (or NaN) tolerance,
+  /// step or damping.
   Status validate() const noexcept {
     if (max_iterations < 1 || !(residual_tolerance > Real(0)) || !(step > Real(0)) ||
         !(initial_damping > Real(0))) {
@@ -62,14 +66,21 @@ struct TrimOptions {
   }
 };
 
+/// What solve_trim() and trim() did; written on every return, whatever the Status (reset to
+/// zeros first, so an early failure leaves zero counts).
 template <typename Scalar>
 struct TrimReport {
-  int iterations = 0;                // Jacobians formed
-  int evaluations = 0;               // residual evaluations
-  Scalar residual_norm = Scalar(0);  // max_i |r_i| at the returned (or last) z
+  int iterations = 0;                ///< Jacobians formed
+  int evaluations = 0;               ///< residual evaluations
+  Scalar residual_norm = Scalar(0);  ///< max_i |r_i| at the returned (or last) z
 };
 
 /// Solves r(z) = 0 (header comment). z: the initial guess on entry, the solution on kOk.
+/// Returns kOk when max_i |r_i| <= options.residual_tolerance; kInvalidArgument for invalid
+/// options (TrimOptions::validate); kNotFinite for a non-finite initial z, residual or
+/// Jacobian; the Status of a failing residual evaluation (except during a trial step, which
+/// is then rejected); kNoSolution when the iteration stops above the tolerance. z is written
+/// only on kOk, report always.
 template <typename Problem>
 Status solve_trim(const Problem& problem,
                   Eigen::Matrix<typename Problem::Scalar, Problem::kUnknowns, 1>& z,
@@ -168,18 +179,23 @@ typename Space::Vector steady_residual(const typename Space::Tangent& f) noexcep
   return Space::vector_part(f);
 }
 
-/// The TrimProblem of System `s` at time t with TrimMap `map` (header comment).
+/// The TrimProblem of System `s` at time t with TrimMap `map` (header comment). It keeps
+/// references to s and map, which must outlive it.
 template <typename System, typename Map>
 class SystemTrimProblem {
  public:
-  using Scalar = typename System::Scalar;
-  static constexpr int kUnknowns = Map::kUnknowns;
-  static constexpr int kResiduals = Map::kResiduals;
+  using Scalar = typename System::Scalar;  ///< The scalar type of the System.
+  static constexpr int kUnknowns = Map::kUnknowns;  ///< N, the size of z (from the TrimMap).
+  static constexpr int kResiduals = Map::kResiduals;  ///< M, the size of r (from the TrimMap).
   static_assert(is_system_v<System>, "SystemTrimProblem: see System in integrate/system.hpp");
 
+  /// Refers to s and map (not copied), at the time t [s].
   SystemTrimProblem(const System& s, const Map& map, const Scalar& t) noexcept
       : s_(s), map_(map), t_(t) {}
 
+  /// r = map.residual(y, u, f) with (y, u) = map.point(z) and f = s.derivative(y, u, t).
+  /// Returns kOk; the Status of map.point when it fails; kNotFinite when f is not finite.
+  /// r is written only on kOk.
   Status residual(const Eigen::Matrix<Scalar, kUnknowns, 1>& z,
                   Eigen::Matrix<Scalar, kResiduals, 1>& r) const noexcept {
     typename System::Space::State y;
@@ -199,7 +215,8 @@ class SystemTrimProblem {
 };
 
 /// Trims System `s` at time t: z (initial guess in, solution out on kOk) parametrises the
-/// operating point through `map`; the Status of solve_trim (kNoSolution when none is found).
+/// operating point through `map`; the Status of solve_trim (kNoSolution when none is found)
+/// on SystemTrimProblem(s, map, t). z is written only on kOk, report always.
 template <typename System, typename Map>
 Status trim(const System& s,
             const Map& map,
