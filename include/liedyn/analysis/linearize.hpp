@@ -19,8 +19,10 @@
 ///
 /// Inputs. linearize(s, y0, u0, t, A) gives A only. For B the input must be perturbed along
 /// coordinates: an InputMap has
+/// \code
 ///   static constexpr int kInputs = M;
 ///   Input operator()(const Input& u0, const Eigen::Matrix<Scalar, M, 1>& du) const noexcept;
+/// \endcode
 /// and for an Eigen-vector Input, linearize(s, y0, u0, t, A, B) uses u0 + du.
 /// Errors: kNotFinite / kNotOnManifold for a bad state, the Status of check_input for a bad
 /// input, kNotFinite when a derivative is not finite, kInvalidArgument for step <= 0; A, B are

@@ -7,16 +7,20 @@
 /// 1. solve_trim(problem, z, options, report): find z in R^N with r(z) = 0, r in R^M (M >= N;
 ///    M > N is solved in the least-squares sense and succeeds only if the residual still falls
 ///    below the tolerance). A TrimProblem has
+///    \code
 ///      using Scalar = ...;
 ///      static constexpr int kUnknowns = N, kResiduals = M;
 ///      Status residual(const Eigen::Matrix<Scalar, N, 1>& z,
 ///                      Eigen::Matrix<Scalar, M, 1>& r) const noexcept;
+///    \endcode
 /// 2. trim(system, map, t, z, options, report): the TrimProblem of a System. A TrimMap says how
 ///    the unknowns parametrise an operating point and which derivative components must vanish:
+///    \code
 ///      static constexpr int kUnknowns = N, kResiduals = M;
 ///      Status point(const Eigen::Matrix<Scalar, N, 1>& z, State& y, Input& u) const noexcept;
 ///      Eigen::Matrix<Scalar, M, 1> residual(const State& y, const Input& u,
 ///                                           const typename Space::Tangent& f) const noexcept;
+///    \endcode
 ///    with f = system.derivative(y, u, t). For a steady motion the residual is (a part of) the
 ///    vector part of f (the twist and actuator rates); the group part is the body velocity and
 ///    need not vanish. steady_residual(f) returns that vector part.

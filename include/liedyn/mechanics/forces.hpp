@@ -2,8 +2,10 @@
 /// liedyn/mechanics/forces.hpp: the Forces concept (Definition 2 (iv), (v) of the seed): the
 /// non-conservative body wrench b(g, xi, t) and the input one-forms f(u) = F u.
 /// A Forces on a group G has
+/// \code
 ///   using Input = ...;                                           // what it is driven by
 ///   Tangent wrench(const Element& g, const Tangent& xi, const Input& u, Scalar t) const noexcept;
+/// \endcode
 /// returning the body wrench (torque about O, force) in body axes [N m, N]: b + f(u); on SO3
 /// the torque alone [N m].
 /// Provided: NoForces, InputMatrix (constant F, Input an m-vector), BodyWrench (a user callable

@@ -2,9 +2,11 @@
 /// liedyn/mechanics/potential.hpp: the Potential concept, the zero potential and the
 /// compile-time sum of potentials.
 /// A Potential on a group G (THEORY.md §0, §2) has
+/// \code
 ///   Scalar  energy(const Element& g) const noexcept;        // Pi(g) [J]
 ///   Tangent differential(const Element& g) const noexcept;  // g^* dPi: <g^*dPi, eta> =
 ///                                                           //   d/de Pi(g exp(e eta)) at e = 0
+/// \endcode
 /// The differential is the left-trivialised covector in (torque, force) order, NOT negated: the
 /// potential's wrench on the body is -differential(g) (seed eq. 8 with errors E2, E3, E6 fixed).
 #pragma once
