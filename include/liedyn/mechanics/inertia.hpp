@@ -126,8 +126,11 @@ Eigen::Matrix<Scalar, 3, 3> parallel_axis(const Scalar& m, const Eigen::Matrix<S
 
 /// SE3 rigid body about O: [[J_O, m hat(r)], [-m hat(r), m I3]] (THEORY.md §6.2).
 /// m > 0 [kg], Jc the inertia about the centre of mass in body axes [kg m^2], r the centre of
-/// mass from O in body axes [m]. kInvalidArgument for m <= 0; Jc is checked through the whole
-/// matrix (symmetry, positive definiteness).
+/// mass from O in body axes [m]. Returns kOk; kNotFinite for a non-finite m, Jc or r;
+/// kInvalidArgument for m <= 0; kNotSymmetric or kNotPositiveDefinite for a Jc that is not
+/// symmetric (relative Tolerance::kSymmetry) or not positive definite; else the Status of
+/// Inertia::make on the 6x6 matrix (kNearSingular when ill-conditioned). out is written only
+/// on kOk.
 template <typename Scalar>
 Status rigid_body_inertia(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc,
                           const Eigen::Matrix<Scalar, 3, 1>& r, Inertia<SE3<Scalar>>& out) noexcept {
@@ -150,7 +153,8 @@ Status rigid_body_inertia(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc
   return Inertia<SE3<Scalar>>::make(I, out);
 }
 
-/// SE3 rigid body about its centre of mass: diag(Jc, m I3).
+/// SE3 rigid body about its centre of mass: diag(Jc, m I3), m [kg], Jc [kg m^2] in body axes.
+/// The Status values of the overload above (with r = 0); out is written only on kOk.
 template <typename Scalar>
 Status rigid_body_inertia(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc,
                           Inertia<SE3<Scalar>>& out) noexcept {
@@ -158,6 +162,7 @@ Status rigid_body_inertia(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc
 }
 
 /// SO3 body (a rotor, or a heavy top about its pivot): J in body axes [kg m^2].
+/// The Status of Inertia::make(J, out); out is written only on kOk.
 template <typename Scalar>
 Status rotational_inertia(const Eigen::Matrix<Scalar, 3, 3>& J,
                           Inertia<SO3<Scalar>>& out) noexcept {
