@@ -1,23 +1,24 @@
-// liedyn/control/geometric_controller.hpp: the geometric tracking controller on SE(3) of
-// Lee, Leok, McClamroch, "Geometric tracking control of a quadrotor UAV on SE(3)", CDC 2010,
-// pp. 5420-5425 (arXiv:1003.2005), as a pure function of (state, reference, gains, params)
-// returning the wrench command (thrust f, moment M) and diagnostics. No allocation, noexcept.
-// Conventions: the paper's, which are liedyn's: inertial e3 down (NED), body b3 down (FRD),
-// thrust -f R e3, m x'' = m g e3 - f R e3, J W' + W x J W = M; x' = R v (v body velocity).
-//   e_x = x - x_d,  e_v = x' - x_d'                                          (eq. 6, 7)
-//   A = -k_x e_x - k_v e_v - m g e3 + m x_d''                                (eq. 12, 15)
-//   b3d = -A / |A|,  b2d = (b3d x b1d) / |b3d x b1d|,  R_d = [b2d x b3d, b2d, b3d]   (eq. 12)
-//   f = -A . R e3                                                            (eq. 15)
-//   e_R = 1/2 (R_d^T R - R^T R_d)^v,  e_W = W - R^T R_d W_d,
-//   Psi = 1/2 tr(I - R_d^T R)                                                (eq. 8, 10, 11)
-//   M = -k_R e_R - k_W e_W + W x J W - J (hat(W) R^T R_d W_d - R^T R_d W_d')   (eq. 16)
-// W_d = (R_d^T R_d')^v and W_d' = (R_d^T R_d'' - hat(W_d)^2)^v are computed exactly: R_d' and
-// R_d'' follow from A' and A'', which use the model acceleration x'' = g e3 - (f/m) R e3, its
-// derivative x''' = -(f' R e3 + f R hat(W) e3)/m with f' = -A' . R e3 - A . R hat(W) e3, and
-// the reference's jerk and snap (ERRATA, issue 5: the exact feed-forward is what settles the
-// upside-down case; without W_d the vehicle keeps rolling).
-// Gains are diagonal (per inertial axis for k_x, k_v; per body axis for k_R, k_W); the paper's
-// scalars are Vector3::Constant(k).
+/// \file
+/// liedyn/control/geometric_controller.hpp: the geometric tracking controller on SE(3) of
+/// Lee, Leok, McClamroch, "Geometric tracking control of a quadrotor UAV on SE(3)", CDC 2010,
+/// pp. 5420-5425 (arXiv:1003.2005), as a pure function of (state, reference, gains, params)
+/// returning the wrench command (thrust f, moment M) and diagnostics. No allocation, noexcept.
+/// Conventions: the paper's, which are liedyn's: inertial e3 down (NED), body b3 down (FRD),
+/// thrust -f R e3, m x'' = m g e3 - f R e3, J W' + W x J W = M; x' = R v (v body velocity).
+///   e_x = x - x_d,  e_v = x' - x_d'                                          (eq. 6, 7)
+///   A = -k_x e_x - k_v e_v - m g e3 + m x_d''                                (eq. 12, 15)
+///   b3d = -A / |A|,  b2d = (b3d x b1d) / |b3d x b1d|,  R_d = [b2d x b3d, b2d, b3d]   (eq. 12)
+///   f = -A . R e3                                                            (eq. 15)
+///   e_R = 1/2 (R_d^T R - R^T R_d)^v,  e_W = W - R^T R_d W_d,
+///   Psi = 1/2 tr(I - R_d^T R)                                                (eq. 8, 10, 11)
+///   M = -k_R e_R - k_W e_W + W x J W - J (hat(W) R^T R_d W_d - R^T R_d W_d')   (eq. 16)
+/// W_d = (R_d^T R_d')^v and W_d' = (R_d^T R_d'' - hat(W_d)^2)^v are computed exactly: R_d' and
+/// R_d'' follow from A' and A'', which use the model acceleration x'' = g e3 - (f/m) R e3, its
+/// derivative x''' = -(f' R e3 + f R hat(W) e3)/m with f' = -A' . R e3 - A . R hat(W) e3, and
+/// the reference's jerk and snap (ERRATA, issue 5: the exact feed-forward is what settles the
+/// upside-down case; without W_d the vehicle keeps rolling).
+/// Gains are diagonal (per inertial axis for k_x, k_v; per body axis for k_R, k_W); the paper's
+/// scalars are Vector3::Constant(k).
 #pragma once
 
 #include <cmath>
@@ -167,9 +168,11 @@ void unit_derivatives(const Eigen::Matrix<Scalar, 3, 1>& n, const Eigen::Matrix<
 }  // namespace geometric_detail
 
 /// The geometric controller at pose g (R = R_WB, p NED [m]) and body twist xi = (W, v)
-/// [rad/s, m/s] (angular first, body FRD axes) tracking `ref`. Writes `out` and returns kOk; kNotFinite for non-finite inputs, kInvalidArgument for
-/// bad gains or params, kNearSingular when the commanded force A vanishes (|A| <= sqrt(eps)
-/// m g: no thrust direction) or b1d is parallel to b3d; `out` is untouched on any error.
+/// [rad/s, m/s] (angular first, body FRD axes) tracking `ref`. Writes `out` and returns kOk;
+/// the Status of gains.validate() or params.validate() (kNotFinite, kInvalidArgument for bad
+/// gains or params), kNotFinite for non-finite inputs, kNearSingular when the commanded force A
+/// vanishes (|A| <= sqrt(eps) m g: no thrust direction) or b1d is parallel to b3d; `out` is
+/// untouched on any error.
 template <typename Scalar>
 Status geometric_control(const typename SE3<Scalar>::Element& g,
                          const typename SE3<Scalar>::Tangent& xi,

@@ -1,19 +1,20 @@
-// liedyn/control/mixer.hpp: from a desired collective thrust and body moment to rotor thrusts
-// and speeds, with saturation handled in priority order: collective thrust first, then roll and
-// pitch, then yaw.
-// Allocation (models/rotor.hpp): (T, M_x, M_y, M_z) = B t, t the rotor thrusts, B 4 x N;
-// P = B^T (B B^T)^-1 (the inverse of B for a quad) is computed once, in make().
-//   1. thrust:     t0 = P (T, 0, 0, 0), with T clipped to the largest range for which t0 lies
-//                  inside the per-rotor bounds [lower, upper];
-//   2. roll/pitch: t1 = t0 + a P (0, M_x, M_y, 0), a in [0, 1] the largest that keeps t1 inside;
-//   3. yaw:        t2 = t1 + b P (0, 0, 0, M_z), b likewise.
-// So a request the rotors can meet comes back exactly (B t2 = request); otherwise the thrust
-// is kept whenever it is feasible, the roll/pitch moment keeps its direction and is scaled
-// down, and yaw gives way first. Bounds are per rotor: k_f W_min^2 .. k_f W_max^2 for motors
-// (rotor_thrust_bounds in models/quadrotor.hpp), possibly infinite for an ideal vehicle.
-// Speeds: W_i = sqrt(t_i / k_f,i) (of max(t_i, 0)).
-// mix() returns kOk, or kSaturated when anything was clipped (the output is still usable and
-// records what was achieved); kNotFinite for a non-finite request (output untouched).
+/// \file
+/// liedyn/control/mixer.hpp: from a desired collective thrust and body moment to rotor thrusts
+/// and speeds, with saturation handled in priority order: collective thrust first, then roll and
+/// pitch, then yaw.
+/// Allocation (models/rotor.hpp): (T, M_x, M_y, M_z) = B t, t the rotor thrusts, B 4 x N;
+/// P = B^T (B B^T)^-1 (the inverse of B for a quad) is computed once, in make().
+///   1. thrust:     t0 = P (T, 0, 0, 0), with T clipped to the largest range for which t0 lies
+///                  inside the per-rotor bounds [lower, upper];
+///   2. roll/pitch: t1 = t0 + a P (0, M_x, M_y, 0), a in [0, 1] the largest that keeps t1 inside;
+///   3. yaw:        t2 = t1 + b P (0, 0, 0, M_z), b likewise.
+/// So a request the rotors can meet comes back exactly (B t2 = request); otherwise the thrust
+/// is kept whenever it is feasible, the roll/pitch moment keeps its direction and is scaled
+/// down, and yaw gives way first. Bounds are per rotor: k_f W_min^2 .. k_f W_max^2 for motors
+/// (rotor_thrust_bounds in models/quadrotor.hpp), possibly infinite for an ideal vehicle.
+/// Speeds: W_i = sqrt(t_i / k_f,i) (of max(t_i, 0)).
+/// mix() returns kOk, or kSaturated when anything was clipped (the output is still usable and
+/// records what was achieved); kNotFinite for a non-finite request (output untouched).
 #pragma once
 
 #include <cmath>

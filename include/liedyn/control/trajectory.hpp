@@ -1,18 +1,19 @@
-// liedyn/control/trajectory.hpp: reference trajectories for the geometric controller:
-// position and its first four derivatives (NED) plus a heading direction b1d and its first two
-// derivatives (Lee, Leok, McClamroch 2010, eq. (12): b1d is projected onto the plane normal to
-// b3d by the controller). The controller's exact Omega_d and Omega_d' need the jerk and snap
-// (control/geometric_controller.hpp).
-// Provided:
-//   hold(p, yaw)          constant point
-//   SmoothTransfer        rest-to-rest move p0 -> p1 over [t0, t0 + T] along the degree-9
-//                         polynomial s(u) = 126u^5 - 420u^6 + 540u^7 - 315u^8 + 70u^9, whose
-//                         derivatives 1..4 vanish at both ends (so snap is continuous)
-//   FigureEight           Gerono lemniscate in the horizontal plane,
-//                         p = c + e(t) (a_x sin th, a_y sin 2 th, 0), th = w (t - t0),
-//                         e(t) = s((t - t0) / T_ramp) an amplitude ramp (e = 0 before t0)
-//   superpose(a, b)       sum of the kinematics of a and b, heading of a
-// Units: m, s, rad. Yaw psi gives b1d = (cos psi, sin psi, 0) (NED: psi > 0 turns the nose east).
+/// \file
+/// liedyn/control/trajectory.hpp: reference trajectories for the geometric controller:
+/// position and its first four derivatives (NED) plus a heading direction b1d and its first two
+/// derivatives (Lee, Leok, McClamroch 2010, eq. (12): b1d is projected onto the plane normal to
+/// b3d by the controller). The controller's exact Omega_d and Omega_d' need the jerk and snap
+/// (control/geometric_controller.hpp).
+/// Provided:
+///   hold(p, yaw)          constant point
+///   SmoothTransfer        rest-to-rest move p0 -> p1 over [t0, t0 + T] along the degree-9
+///                         polynomial s(u) = 126u^5 - 420u^6 + 540u^7 - 315u^8 + 70u^9, whose
+///                         derivatives 1..4 vanish at both ends (so snap is continuous)
+///   FigureEight           Gerono lemniscate in the horizontal plane,
+///                         p = c + e(t) (a_x sin th, a_y sin 2 th, 0), th = w (t - t0),
+///                         e(t) = s((t - t0) / T_ramp) an amplitude ramp (e = 0 before t0)
+///   superpose(a, b)       sum of the kinematics of a and b, heading of a
+/// Units: m, s, rad. Yaw psi gives b1d = (cos psi, sin psi, 0) (NED: psi > 0 turns the nose east).
 #pragma once
 
 #include <cmath>

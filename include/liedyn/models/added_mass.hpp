@@ -1,31 +1,32 @@
-// liedyn/models/added_mass.hpp: the added mass (Kirchhoff's apparent inertia) of a prolate
-// spheroid in an ideal fluid, from Lamb's inertia coefficients (THEORY.md §6.3).
-//
-// Semi-axes a (axial, x) >= b = c, fineness f = a/b = length/diameter, e = sqrt(1 - 1/f^2),
-// L = ln((1 + e)/(1 - e)) = 2 atanh(e):
-//   alpha0 = 2 (1 - e^2)/e^3 (L/2 - e),   beta0 = 1/e^2 - (1 - e^2)/(2 e^3) L   (alpha0 + 2 beta0 =
-//   2) k1 = alpha0/(2 - alpha0),  k2 = beta0/(2 - beta0), k' = e^4 (beta0 - alpha0) / ((2 - e^2)(2
-//   e^2 - (2 - e^2)(beta0 - alpha0)))
-// k1 axial, k2 transverse translation, k' transverse rotation; sphere (f = 1): 1/2, 1/2, 0.
-// Fineness 4 gives 0.0816, 0.8598, 0.6079 (the classic table's 0.082 / 0.860 / 0.608; tested).
-// Evaluation: the closed forms lose about 3/e^2 eps to cancellation, so for e < 1/2 the series
-//   atanh(e) - e = sum_{n>=1} e^(2n+1)/(2n+1),  beta0 - alpha0 = e^2 (1 - 3 (1 - e^2) T),
-//   T = sum_{n>=2} e^(2n-4)/(2n+1)
-// is used instead (exact rearrangements; beta0 = 1 - alpha0/2 always).
-//
-// The 6x6 added inertia about the spheroid's centre, angular-first (torque, force) order:
-//   I_A = diag(0, k' I_f, k' I_f, k1 m_f, k2 m_f, k2 m_f),  m_f = rho V,  I_f = m_f (a^2 + b^2)/5
-// (I_f: the displaced fluid's moment of inertia about a transverse axis; no added inertia about
-// the axis of symmetry in an ideal fluid). With V = 4/3 pi a b^2 this is THEORY.md §6.3. A hull
-// that is not an exact spheroid is given its equivalent spheroid (same length and diameter) for
-// the k's and its own volume V for m_f and I_f - the usual airship practice (Tuckerman), stated
-// here as the approximation it is. About an origin O other than the centre, I_A,O = X^T I_A X with
-// X = [[I3, 0], [-hat(c), I3]], c the centre seen from O (THEORY.md §6.2; shift_to_origin()).
-//
-// Sources: H. Lamb, "The inertia-coefficients of an ellipsoid moving in fluid", ARC R&M 623,
-// 1918; L. B. Tuckerman, "Inertia factors of ellipsoids for use in airship design", NACA Report
-// 210, 1926 (both via THEORY.md §6.3, whose closed forms were checked against the defining
-// integrals there).
+/// \file
+/// liedyn/models/added_mass.hpp: the added mass (Kirchhoff's apparent inertia) of a prolate
+/// spheroid in an ideal fluid, from Lamb's inertia coefficients (THEORY.md §6.3).
+///
+/// Semi-axes a (axial, x) >= b = c, fineness f = a/b = length/diameter, e = sqrt(1 - 1/f^2),
+/// L = ln((1 + e)/(1 - e)) = 2 atanh(e):
+///   alpha0 = 2 (1 - e^2)/e^3 (L/2 - e),   beta0 = 1/e^2 - (1 - e^2)/(2 e^3) L
+///   (alpha0 + 2 beta0 = 2),   k1 = alpha0/(2 - alpha0),   k2 = beta0/(2 - beta0),
+///   k' = e^4 (beta0 - alpha0) / ((2 - e^2)(2 e^2 - (2 - e^2)(beta0 - alpha0)))
+/// k1 axial, k2 transverse translation, k' transverse rotation; sphere (f = 1): 1/2, 1/2, 0.
+/// Fineness 4 gives 0.0816, 0.8598, 0.6079 (the classic table's 0.082 / 0.860 / 0.608; tested).
+/// Evaluation: the closed forms lose about 3/e^2 eps to cancellation, so for e < 1/2 the series
+///   atanh(e) - e = sum_{n>=1} e^(2n+1)/(2n+1),  beta0 - alpha0 = e^2 (1 - 3 (1 - e^2) T),
+///   T = sum_{n>=2} e^(2n-4)/(2n+1)
+/// is used instead (exact rearrangements; beta0 = 1 - alpha0/2 always).
+///
+/// The 6x6 added inertia about the spheroid's centre, angular-first (torque, force) order:
+///   I_A = diag(0, k' I_f, k' I_f, k1 m_f, k2 m_f, k2 m_f),  m_f = rho V,  I_f = m_f (a^2 + b^2)/5
+/// (I_f: the displaced fluid's moment of inertia about a transverse axis; no added inertia about
+/// the axis of symmetry in an ideal fluid). With V = 4/3 pi a b^2 this is THEORY.md §6.3. A hull
+/// that is not an exact spheroid is given its equivalent spheroid (same length and diameter) for
+/// the k's and its own volume V for m_f and I_f - the usual airship practice (Tuckerman), stated
+/// here as the approximation it is. About an origin O other than the centre, I_A,O = X^T I_A X with
+/// X = [[I3, 0], [-hat(c), I3]], c the centre seen from O (THEORY.md §6.2; shift_to_origin()).
+///
+/// Sources: H. Lamb, "The inertia-coefficients of an ellipsoid moving in fluid", ARC R&M 623,
+/// 1918; L. B. Tuckerman, "Inertia factors of ellipsoids for use in airship design", NACA Report
+/// 210, 1926 (both via THEORY.md §6.3, whose closed forms were checked against the defining
+/// integrals there).
 #pragma once
 
 #include <cmath>

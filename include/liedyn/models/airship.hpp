@@ -1,54 +1,56 @@
-// liedyn/models/airship.hpp: the airship of the seed's §5.2 (THEORY.md §6) as a System: an
-// EulerPoincare on SE3 with the body origin O at the CENTRE OF VOLUME (CV), frames NED / FRD,
-// composed with two first-order control-surface servos. The state is StateSpace<SE3, 8>:
-//   g = (R, p): attitude and position of the CV;  x = (xi, delta_e, delta_r), xi = (omega, v) the
-//   GROUND twist of the CV in body axes, delta_e / delta_r the elevator / rudder positions [rad].
-//
-// Mass convention (THEORY.md §6.1): `mass` is EVERYTHING that moves with the hull - structure,
-// payload, ballast, the lifting gas and the ballonet air - and J_c includes the gas (moving
-// rigidly). Buoyancy is then the full displaced-air weight rho(H) V g0 at the CV, and neutral
-// buoyancy is mass = rho V (neutral_mass()). The "gross lift" bookkeeping (rho - rho_gas) V g
-// with the gas left out of the mass gives the same static force but loses the gas's inertia; it
-// is not offered. The displaced-air mass m_f = rho V of the added mass is a different quantity.
-//
-// Equation (THEORY.md §6.6), with the air-relative twist xi_a = (omega, v - R^T w):
-//   (I_RB + I_A) xi_a' = ad*_{xi_a} (I_RB + I_A) xi_a + (m g0 r x Gamma, m g0 Gamma)
-//                        + (0, -rho(H) V g0 Gamma) + b(xi_a, delta) + f(u)
-//   xi' = xi_a' + (0, R^T w x omega),   g' = g hat(xi),   delta' = (sat(delta_cmd) - delta)/T_s
-// * I_RB = [[J_O, m hat(r)], [-m hat(r), m I3]], J_O = J_c + m (r^T r I3 - r r^T) (THEORY.md §6.2,
-//   error E1; mechanics/inertia.hpp), r the centre of mass seen from the CV.
-// * I_A: Lamb's prolate-spheroid added mass for the hull's length and diameter (THEORY.md §6.3,
-//   models/added_mass.hpp) at the density of `added_mass_altitude`, held constant (it is part of
-//   the constant inertia of eq. 19; 300 m of climb change rho, hence I_A, by ~3 %). Folded into
-//   the inertia, so the Munk moment (k2 - k1) rho V U^2 sin(alpha) cos(alpha) and the added-mass
-//   Coriolis terms come out of ad* with no extra term (THEORY.md §6.4, error E13).
-// * Gravity m g0 at the centre of mass (mechanics/gravity.hpp) and buoyancy rho(H) V g0 at the
-//   CV with the atmosphere's density at the CV's geopotential altitude H = H0 - p_z, whose
-//   potential V (p(H) - p(H0)) keeps energy conserved (models/atmospheric_buoyancy.hpp).
-// * b: hull axial drag, hull cross-flow, fins (models/airship_aero.hpp), from xi_a.
-// * f(u): the vectored propellers at the gondola, thrust T in [0, T_max] at tilt mu in
-//   [mu_min, mu_max]: force T (cos mu, 0, -sin mu) (mu = 0 forward, mu = pi/2 straight up) at the
-//   body point s_p, torque s_p x F. The two propellers act as one (no differential thrust).
-// * Servos: first-order lags with time constant T_s towards the command clipped to +-limit; the
-//   aerodynamics use the servo position clipped to the same limit.
-// Commands beyond their limits are clipped (saturate() reports kSaturated); check_input() only
-// rejects non-finite commands (kNotFinite).
-//
-// Wind (THEORY.md §6.3, ERRATA issue 6). A CONSTANT wind w (NED) is exact: eq. 19 holds in the
-// air-mass frame, which moves uniformly at w, with xi_a; the ground twist follows from
-// d/dt(R^T w) = R^T w x omega. For a wind that varies in space or time (WindField) the same
-// equations are used with w sampled at the CV at the current time: that neglects the loads of the
-// air's acceleration Dw/Dt - the displaced air's inertial force rho V Dw/Dt and the added-mass
-// reaction M_A R^T Dw/Dt - and the wind's variation along the hull (except through xi_a at the
-// CV). It is a quasi-steady approximation, fair for gusts slow compared with the hull's transit
-// time L/U.
-//
-// Energies (eq. 9): K = 1/2 xi_a^T (I_RB + I_A) xi_a (the air-mass frame; with no wind the ground
-// frame), Pi = -m g0 e3.(p + R r) + V (p(H) - p(H0)), E = K + Pi. With no viscous loads and no
-// thrust E is conserved (tested), also in a constant horizontal wind.
-//
-// Model assumptions: the CV is the centre of the equivalent ellipsoidal hull (for the added mass
-// and the cross-flow stations); V constant; flat Earth with uniform g0.
+/// \file
+/// liedyn/models/airship.hpp: the airship of the seed's §5.2 (THEORY.md §6) as a System: an
+/// EulerPoincare on SE3 with the body origin O at the CENTRE OF VOLUME (CV), frames NED / FRD,
+/// composed with two first-order control-surface servos. The state is StateSpace<SE3, 8>:
+///   g = (R, p): attitude and position of the CV;  x = (xi, delta_e, delta_r), xi = (omega, v) the
+///   GROUND twist of the CV in body axes, delta_e / delta_r the elevator / rudder positions [rad].
+///
+/// Mass convention (THEORY.md §6.1): `mass` is EVERYTHING that moves with the hull - structure,
+/// payload, ballast, the lifting gas and the ballonet air - and J_c includes the gas (moving
+/// rigidly). Buoyancy is then the full displaced-air weight rho(H) V g0 at the CV, and neutral
+/// buoyancy is mass = rho V (neutral_mass()). The "gross lift" bookkeeping (rho - rho_gas) V g
+/// with the gas left out of the mass gives the same static force but loses the gas's inertia; it
+/// is not offered. The displaced-air mass m_f = rho V of the added mass is a different quantity.
+///
+/// Equation (THEORY.md §6.6), with the air-relative twist xi_a = (omega, v - R^T w):
+///   (I_RB + I_A) xi_a' = ad*_{xi_a} (I_RB + I_A) xi_a + (m g0 r x Gamma, m g0 Gamma) +
+///                        (0, -rho(H) V g0 Gamma) + b(xi_a, delta) + f(u)
+///   xi' = xi_a' + (0, R^T w x omega),   g' = g hat(xi),   delta' = (sat(delta_cmd) - delta)/T_s
+///
+/// * I_RB = [[J_O, m hat(r)], [-m hat(r), m I3]], J_O = J_c + m (r^T r I3 - r r^T)
+///   (THEORY.md §6.2, error E1; mechanics/inertia.hpp), r the centre of mass seen from the CV.
+/// * I_A: Lamb's prolate-spheroid added mass for the hull's length and diameter (THEORY.md §6.3,
+///   models/added_mass.hpp) at the density of `added_mass_altitude`, held constant (it is part of
+///   the constant inertia of eq. 19; 300 m of climb change rho, hence I_A, by ~3 %). Folded into
+///   the inertia, so the Munk moment (k2 - k1) rho V U^2 sin(alpha) cos(alpha) and the added-mass
+///   Coriolis terms come out of ad* with no extra term (THEORY.md §6.4, error E13).
+/// * Gravity m g0 at the centre of mass (mechanics/gravity.hpp) and buoyancy rho(H) V g0 at the
+///   CV with the atmosphere's density at the CV's geopotential altitude H = H0 - p_z, whose
+///   potential V (p(H) - p(H0)) keeps energy conserved (models/atmospheric_buoyancy.hpp).
+/// * b: hull axial drag, hull cross-flow, fins (models/airship_aero.hpp), from xi_a.
+/// * f(u): the vectored propellers at the gondola, thrust T in [0, T_max] at tilt mu in
+///   [mu_min, mu_max]: force T (cos mu, 0, -sin mu) (mu = 0 forward, mu = pi/2 straight up) at the
+///   body point s_p, torque s_p x F. The two propellers act as one (no differential thrust).
+/// * Servos: first-order lags with time constant T_s towards the command clipped to +-limit; the
+///   aerodynamics use the servo position clipped to the same limit.
+/// Commands beyond their limits are clipped (saturate() reports kSaturated); check_input() only
+/// rejects non-finite commands (kNotFinite).
+///
+/// Wind (THEORY.md §6.3, ERRATA issue 6). A CONSTANT wind w (NED) is exact: eq. 19 holds in the
+/// air-mass frame, which moves uniformly at w, with xi_a; the ground twist follows from
+/// d/dt(R^T w) = R^T w x omega. For a wind that varies in space or time (WindField) the same
+/// equations are used with w sampled at the CV at the current time: that neglects the loads of the
+/// air's acceleration Dw/Dt - the displaced air's inertial force rho V Dw/Dt and the added-mass
+/// reaction M_A R^T Dw/Dt - and the wind's variation along the hull (except through xi_a at the
+/// CV). It is a quasi-steady approximation, fair for gusts slow compared with the hull's transit
+/// time L/U.
+///
+/// Energies (eq. 9): K = 1/2 xi_a^T (I_RB + I_A) xi_a (the air-mass frame; with no wind the ground
+/// frame), Pi = -m g0 e3.(p + R r) + V (p(H) - p(H0)), E = K + Pi. With no viscous loads and no
+/// thrust E is conserved (tested), also in a constant horizontal wind.
+///
+/// Model assumptions: the CV is the centre of the equivalent ellipsoidal hull (for the added mass
+/// and the cross-flow stations); V constant; flat Earth with uniform g0.
 #pragma once
 
 #include <cmath>

@@ -1,47 +1,50 @@
-// liedyn/models/airship_aero.hpp: the quasi-steady viscous aerodynamic loads of an airship, the
-// b(g, xi) of eq. 19 (THEORY.md §1, §6.6), from the AIR-RELATIVE twist xi_a = (omega, v_a) of
-// the centre of volume O and the ambient density rho. Body axes FRD; wrench (torque about O,
-// force). The potential-flow (ideal-fluid) loads - the Munk moment and the added-mass Coriolis
-// terms - are NOT here: they come out of ad* with the added mass folded into the inertia
-// (THEORY.md §6.3, §6.4, error E13). Three terms:
-//
-// 1. Hull axial drag:  X = -1/2 rho C_D0 V^(2/3) |u_a| u_a   (C_D0 on the volumetric area V^(2/3);
-//    |u|u = |v_a|^2 cos(alpha)|cos(alpha)|: the axial force of a drag C_D0 q V^(2/3) cos^2(alpha)).
-// 2. Viscous cross-flow on the hull (the slender-body cross-flow model of Allen & Perkins, used
-//    for airships by Jones & DeLaurier and Li & Nahon; those papers were not consulted, and no
-//    coefficient is taken from them). The section at axial station x (O at the hull's centre,
-//    hull an ellipsoid of semi-axes a, b: local diameter D(x) = 2b sqrt(1 - x^2/a^2)) moves
-//    across the flow with v_c(x) = (v + r x, w - q x) and feels, per unit length,
-//      f(x) = -1/2 rho C_dc D(x) |v_c(x)| v_c(x)           (normal to the axis; y, z parts)
-//    The force is its integral over x in [-a, a] and the moment about O is
-//    (0, -integral x f_z dx, integral x f_y dx). Written x = a t the weight D(x) is 2b sqrt(1-t^2),
-//    so the integral is taken by n-point Gauss-Chebyshev quadrature of the second kind,
-//      integral_{-1}^{1} sqrt(1 - t^2) F(t) dt ~ sum_i pi/(n+1) sin^2(i pi/(n+1)) F(cos(i
-//      pi/(n+1)))
-//    (Abramowitz & Stegun, Handbook of Mathematical Functions, §25.4), exact for pure
-//    translation (F constant: the planform area pi a b) and for polynomial F of degree <= 2n-1.
-// 3. Fins: two horizontal fins at (x_h, +-d_h, 0) carrying the elevator and two vertical fins at
-//    (x_v, 0, -+d_v) carrying the rudder. A fin sees the local air velocity v_l = v_a + omega x s
-//    at its centre of pressure s; its lift acts in its own plane (x-z for a horizontal fin, x-y
-//    for a vertical one), perpendicular to the in-plane velocity (u_x, u_n), V^2 = u_x^2 + u_n^2,
-//    alpha = atan2(u_n, u_x):
-//      C_L = eta a_f sin(alpha + phi) cos(alpha + phi)   (slope eta a_f at small angles, zero at
-//                                                          90 deg, pi-periodic: no branch cut)
-//      C_D = C_D0f + k_i C_L^2,      q S = 1/2 rho V^2 S
-//      F_x = qS/V (C_L u_n - C_D u_x),   F_n = qS/V (-C_L u_x - C_D u_n)
-//    with phi = tau delta_e on the horizontal fins (elevator, trailing edge down positive: the
-//    tail is pushed up, the nose pitches DOWN) and phi = -tau delta_r on the vertical fins
-//    (rudder, trailing edge left positive: the nose yaws LEFT), the aircraft convention.
-//    eta is the hull-interference efficiency factor, tau the control effectiveness
-//    d(alpha_eff)/d(delta), k_i the induced-drag factor (1/(pi AR) from lifting-line theory).
-//
-// Every term dissipates: lift is perpendicular to the local velocity and every drag opposes it,
-// so <xi_a, b> = sum over forces of F . v_local <= 0 for any deflection (tested). Not modelled:
-// stall (the sin cos form is a smooth stand-in beyond ~15 deg), fin-hull interference beyond the
-// factor eta, gondola and rigging drag, propeller wash on the fins, compressibility.
-//
-// Coefficients are parameters; the presets (airship_presets.hpp) say where each default comes
-// from and which have no published source (PARAMETERS.md §7; ERRATA, issue 6).
+/// \file
+/// liedyn/models/airship_aero.hpp: the quasi-steady viscous aerodynamic loads of an airship, the
+/// b(g, xi) of eq. 19 (THEORY.md §1, §6.6), from the AIR-RELATIVE twist xi_a = (omega, v_a) of
+/// the centre of volume O and the ambient density rho. Body axes FRD; wrench (torque about O,
+/// force). The potential-flow (ideal-fluid) loads - the Munk moment and the added-mass Coriolis
+/// terms - are NOT here: they come out of ad* with the added mass folded into the inertia
+/// (THEORY.md §6.3, §6.4, error E13). Three terms:
+///
+/// 1. Hull axial drag:  X = -1/2 rho C_D0 V^(2/3) |u_a| u_a   (C_D0 on the volumetric area
+///    V^(2/3); |u|u = |v_a|^2 cos(alpha)|cos(alpha)|: the axial force of a drag
+///    C_D0 q V^(2/3) cos^2(alpha)).
+/// 2. Viscous cross-flow on the hull (the slender-body cross-flow model of Allen & Perkins, used
+///    for airships by Jones & DeLaurier and Li & Nahon; those papers were not consulted, and no
+///    coefficient is taken from them). The section at axial station x (O at the hull's centre,
+///    hull an ellipsoid of semi-axes a, b: local diameter D(x) = 2b sqrt(1 - x^2/a^2)) moves
+///    across the flow with v_c(x) = (v + r x, w - q x) and feels, per unit length,
+///      f(x) = -1/2 rho C_dc D(x) |v_c(x)| v_c(x)           (normal to the axis; y, z parts)
+///    The force is its integral over x in [-a, a] and the moment about O is
+///    (0, -integral x f_z dx, integral x f_y dx). Written x = a t the weight D(x) is
+///    2b sqrt(1-t^2), so the integral is taken by n-point Gauss-Chebyshev quadrature of the
+///    second kind,
+///      integral_{-1}^{1} sqrt(1 - t^2) F(t) dt
+///        ~ sum_i pi/(n+1) sin^2(i pi/(n+1)) F(cos(i pi/(n+1)))
+///    (Abramowitz & Stegun, Handbook of Mathematical Functions, §25.4), exact for pure
+///    translation (F constant: the planform area pi a b) and for polynomial F of degree <= 2n-1.
+/// 3. Fins: two horizontal fins at (x_h, +-d_h, 0) carrying the elevator and two vertical fins at
+///    (x_v, 0, -+d_v) carrying the rudder. A fin sees the local air velocity v_l = v_a + omega x s
+///    at its centre of pressure s; its lift acts in its own plane (x-z for a horizontal fin, x-y
+///    for a vertical one), perpendicular to the in-plane velocity (u_x, u_n), V^2 = u_x^2 + u_n^2,
+///    alpha = atan2(u_n, u_x):
+///      C_L = eta a_f sin(alpha + phi) cos(alpha + phi)   (slope eta a_f at small angles, zero at
+///                                                          90 deg, pi-periodic: no branch cut)
+///      C_D = C_D0f + k_i C_L^2,      q S = 1/2 rho V^2 S
+///      F_x = qS/V (C_L u_n - C_D u_x),   F_n = qS/V (-C_L u_x - C_D u_n)
+///    with phi = tau delta_e on the horizontal fins (elevator, trailing edge down positive: the
+///    tail is pushed up, the nose pitches DOWN) and phi = -tau delta_r on the vertical fins
+///    (rudder, trailing edge left positive: the nose yaws LEFT), the aircraft convention.
+///    eta is the hull-interference efficiency factor, tau the control effectiveness
+///    d(alpha_eff)/d(delta), k_i the induced-drag factor (1/(pi AR) from lifting-line theory).
+///
+/// Every term dissipates: lift is perpendicular to the local velocity and every drag opposes it,
+/// so <xi_a, b> = sum over forces of F . v_local <= 0 for any deflection (tested). Not modelled:
+/// stall (the sin cos form is a smooth stand-in beyond ~15 deg), fin-hull interference beyond the
+/// factor eta, gondola and rigging drag, propeller wash on the fins, compressibility.
+///
+/// Coefficients are parameters; the presets (airship_presets.hpp) say where each default comes
+/// from and which have no published source (PARAMETERS.md §7; ERRATA, issue 6).
 #pragma once
 
 #include <cmath>

@@ -1,22 +1,23 @@
-// liedyn/models/airship_presets.hpp: parameter sets for models/airship.hpp, each field with its
-// source. Confidence words as in PARAMETERS.md: "verified" (read there in the primary file),
-// "computed" (derived here from cited values), "assumed" (NO published source was found; the
-// value is a placeholder that makes the preset usable - replace it with data for real work).
-// ERRATA issue 6: several aerodynamic coefficients have no reachable source; they are marked
-// "no source found", never given an invented citation.
-//
-// [DP]   robot-perception-group/airship_simulation,
-// blimp_description/urdf/description_property.xacro
-//        (values as verified in PARAMETERS.md §5 at commit 0ed1836)
-// [DL]   same repository, description_link.xacro and description_property.xacro at commit
-//        08aef42 (read for this preset: the link tree and joint origins; its gondola joint is at
-//        x = -1.10 m where PARAMETERS.md §5 reads -1.00 m at 0ed1836 - the latter is used)
-// [DPl]  same repository, description_plugin.xacro / plugin_physics.xacro (PARAMETERS.md §5)
-// [ASO]  airshipsonline.com/airships/ss500 (Skyship 500), second-hand, PARAMETERS.md §6
-// [DEW]  de.wikipedia "SkyShip 500", second-hand, PARAMETERS.md §6
-// [EMP]  C_DV = Re^(-1/6) [0.172 (l/d)^(1/3) + 0.252 (d/l)^1.2 + 1.032 (d/l)^2.7], scipython.com
-//        "A simple model of an airship envelope" (it cites a textbook), PARAMETERS.md §7
-// [LL]   Prandtl lifting-line theory, elliptic loading: induced-drag factor 1/(pi AR)
+/// \file
+/// liedyn/models/airship_presets.hpp: parameter sets for models/airship.hpp, each field with its
+/// source. Confidence words as in PARAMETERS.md: "verified" (read there in the primary file),
+/// "computed" (derived here from cited values), "assumed" (NO published source was found; the
+/// value is a placeholder that makes the preset usable - replace it with data for real work).
+/// ERRATA issue 6: several aerodynamic coefficients have no reachable source; they are marked
+/// "no source found", never given an invented citation.
+///
+/// [DP]   robot-perception-group/airship_simulation,
+/// blimp_description/urdf/description_property.xacro
+///        (values as verified in PARAMETERS.md §5 at commit 0ed1836)
+/// [DL]   same repository, description_link.xacro and description_property.xacro at commit
+///        08aef42 (read for this preset: the link tree and joint origins; its gondola joint is at
+///        x = -1.10 m where PARAMETERS.md §5 reads -1.00 m at 0ed1836 - the latter is used)
+/// [DPl]  same repository, description_plugin.xacro / plugin_physics.xacro (PARAMETERS.md §5)
+/// [ASO]  airshipsonline.com/airships/ss500 (Skyship 500), second-hand, PARAMETERS.md §6
+/// [DEW]  de.wikipedia "SkyShip 500", second-hand, PARAMETERS.md §6
+/// [EMP]  C_DV = Re^(-1/6) [0.172 (l/d)^(1/3) + 0.252 (d/l)^1.2 + 1.032 (d/l)^2.7], scipython.com
+///        "A simple model of an airship envelope" (it cites a textbook), PARAMETERS.md §7
+/// [LL]   Prandtl lifting-line theory, elliptic loading: induced-drag factor 1/(pi AR)
 #pragma once
 
 #include <Eigen/Core>

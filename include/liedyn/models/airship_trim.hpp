@@ -1,32 +1,35 @@
-// liedyn/models/airship_trim.hpp: the trim problems of models/airship.hpp - steady level flight
-// at a given airspeed and altitude, and hover (airspeed 0; "neutral hover" when m = rho V) - as
-// TrimMaps for the generic solver of analysis/trim.hpp (which this header does not include:
-// models/ depends on mechanics/ only, DESIGN.md). Use:
-//
-//   AirshipLevelFlight<double> level(ship, request);
-//   Eigen::Vector3d z = level.initial_guess();
-//   TrimReport<double> report;
-//   TrimOptions<double> options;
-//   options.residual_tolerance = level.residual_tolerance();
-//   Status s = trim(level.system(), level, request.time, z, options, report);
-//   AirshipTrim<double> result;
-//   if (ok(s)) s = level.result(z, result);      // kNoSolution if a limit is exceeded
-//
-// Unknowns z = (F_x, F_z, theta) - the body-axis propeller force (F_y = 0) and the pitch angle
-// (kPitchFree: the elevator is held at request.elevator) or (F_x, F_z, delta_e) (kElevatorFree:
-// the pitch is held at request.pitch). Working with the force, not (T, mu), keeps the problem
-// smooth and regular at T = 0 (neutral hover). The operating point: R = Rz(psi) Ry(theta), the CV
-// at altitude H (p = (0, 0, H0 - H)), air-relative velocity (U cos psi, U sin psi, 0) in NED
-// (level), ground velocity = that + the wind at p, omega = 0, servos at their commands.
-// Residuals (u', w', q') of the twist rate: the longitudinal wrench balance. The lateral rates
-// (p', r', v') vanish at this wings-level point only for a laterally symmetric ship (CoM with
-// r_y = 0; the hull and fins are symmetric): result() checks them and returns kNoSolution
-// otherwise (a lateral CoM offset needs a rolled trim, which this map does not solve for). The
-// vehicle is driven by AirshipForceInput (below), the airship with an unlimited propeller force;
-// result() converts the force to thrust T = |F| and tilt mu = atan2(-F_z, F_x) and returns
-// kNoSolution when T > T_max, mu outside [mu_min, mu_max] (for T > 0) or |delta_e| > its limit: no
-// trim exists within the actuators' authority. The solver itself returns kNoSolution when it finds
-// no root (e.g. a hull without pitch stiffness).
+/// \file
+/// liedyn/models/airship_trim.hpp: the trim problems of models/airship.hpp - steady level flight
+/// at a given airspeed and altitude, and hover (airspeed 0; "neutral hover" when m = rho V) - as
+/// TrimMaps for the generic solver of analysis/trim.hpp (which this header does not include:
+/// models/ depends on mechanics/ only, DESIGN.md). Use:
+///
+/// \code
+///   AirshipLevelFlight<double> level(ship, request);
+///   Eigen::Vector3d z = level.initial_guess();
+///   TrimReport<double> report;
+///   TrimOptions<double> options;
+///   options.residual_tolerance = level.residual_tolerance();
+///   Status s = trim(level.system(), level, request.time, z, options, report);
+///   AirshipTrim<double> result;
+///   if (ok(s)) s = level.result(z, result);      // kNoSolution if a limit is exceeded
+/// \endcode
+///
+/// Unknowns z = (F_x, F_z, theta) - the body-axis propeller force (F_y = 0) and the pitch angle
+/// (kPitchFree: the elevator is held at request.elevator) or (F_x, F_z, delta_e) (kElevatorFree:
+/// the pitch is held at request.pitch). Working with the force, not (T, mu), keeps the problem
+/// smooth and regular at T = 0 (neutral hover). The operating point: R = Rz(psi) Ry(theta), the CV
+/// at altitude H (p = (0, 0, H0 - H)), air-relative velocity (U cos psi, U sin psi, 0) in NED
+/// (level), ground velocity = that + the wind at p, omega = 0, servos at their commands.
+/// Residuals (u', w', q') of the twist rate: the longitudinal wrench balance. The lateral rates
+/// (p', r', v') vanish at this wings-level point only for a laterally symmetric ship (CoM with
+/// r_y = 0; the hull and fins are symmetric): result() checks them and returns kNoSolution
+/// otherwise (a lateral CoM offset needs a rolled trim, which this map does not solve for). The
+/// vehicle is driven by AirshipForceInput (below), the airship with an unlimited propeller force;
+/// result() converts the force to thrust T = |F| and tilt mu = atan2(-F_z, F_x) and returns
+/// kNoSolution when T > T_max, mu outside [mu_min, mu_max] (for T > 0) or |delta_e| > its limit: no
+/// trim exists within the actuators' authority. The solver itself returns kNoSolution when it finds
+/// no root (e.g. a hull without pitch stiffness).
 #pragma once
 
 #include <cmath>

@@ -1,38 +1,39 @@
-// liedyn/models/atmosphere.hpp: the International Standard Atmosphere (U.S. Standard Atmosphere
-// 1976, identical to the ICAO standard atmosphere below 32 km), from -5 km to 47 km geopotential
-// altitude (layers 0-3: troposphere, tropopause, the two lower-stratosphere gradients), and a
-// constant-density option.
-//
-// Altitudes. The layer formulas are in GEOPOTENTIAL altitude H [m'] (the height in a uniform g0
-// field with the same gravity potential), as the 1976 tables are. at_geopotential() takes H;
-// at_geometric() takes the geometric altitude z and converts with
-//   H = r0 z / (r0 + z),   z = r0 H / (r0 - H),   r0 = 6,356,766 m   (US76's effective Earth
-// radius; it reproduces the geometric layer heights 11.019, 20.063, 32.162 km of PARAMETERS §8).
-// The point-mass airship of models/airship.hpp lives in a flat-Earth uniform-g0 field, whose
-// vertical coordinate IS geopotential height; it therefore calls density(H) and pressure(H) with H
-// directly (to start at a geometric altitude, convert once).
-//
-// Layers (US76; PARAMETERS.md §8): base H_b [km'] 0, 11, 20, 32; base temperature
-// T_b [K] 288.15, 216.65, 216.65, 228.65; gradient L_b [K/km'] -6.5, 0, +1.0, +2.8 (the last up
-// to 47 km'). Base pressures are not copied from the tables but chained from p0 = 101325 Pa with
-// the layer formulas below, so p(H) is continuous to rounding (its derivative -rho g0 too); they
-// reproduce the tabulated 22632.06, 5474.889 and 868.0187 Pa to their 7 digits (tested).
-//   L != 0:  T = T_b + L (H - H_b),  p = p_b (T_b / T)^(g0 M0 / (R* L))
-//   L == 0:  T = T_b,                p = p_b exp(-g0 M0 (H - H_b) / (R* T_b))
-//   rho = p M0 / (R* T),  a = sqrt(gamma R* T / M0)
-// with R* = 8314.32 J/(kmol K), M0 = 28.9644 kg/kmol (PARAMETERS.md §8), g0 = 9.80665 m/s^2,
-// gamma = 1.4 (the ratio of specific heats US76 uses for the speed of sound). These formulas
-// satisfy the hydrostatic equation dp/dH = -rho g0 exactly, which the airship's buoyancy potential
-// V p(H) relies on (models/atmospheric_buoyancy.hpp).
-//
-// Constant-density option: rho = const, T = const (default 288.15 K, for the speed of sound),
-// and the hydrostatic pressure p = p0 - rho g0 H, so the same buoyancy potential reduces to
-// mechanics/buoyancy.hpp.
-//
-// Sources: U.S. Standard Atmosphere, 1976 (NOAA, NASA, USAF; Washington DC, 1976), read
-// second-hand through the layer table of PARAMETERS.md §8 (Wolfram System Modeler's US76
-// implementation, US76 code tables, MathWorks atmosisa docs); the 1976 document itself was not
-// consulted.
+/// \file
+/// liedyn/models/atmosphere.hpp: the International Standard Atmosphere (U.S. Standard Atmosphere
+/// 1976, identical to the ICAO standard atmosphere below 32 km), from -5 km to 47 km geopotential
+/// altitude (layers 0-3: troposphere, tropopause, the two lower-stratosphere gradients), and a
+/// constant-density option.
+///
+/// Altitudes. The layer formulas are in GEOPOTENTIAL altitude H [m'] (the height in a uniform g0
+/// field with the same gravity potential), as the 1976 tables are. at_geopotential() takes H;
+/// at_geometric() takes the geometric altitude z and converts with
+///   H = r0 z / (r0 + z),   z = r0 H / (r0 - H),   r0 = 6,356,766 m   (US76's effective Earth
+/// radius; it reproduces the geometric layer heights 11.019, 20.063, 32.162 km of PARAMETERS §8).
+/// The point-mass airship of models/airship.hpp lives in a flat-Earth uniform-g0 field, whose
+/// vertical coordinate IS geopotential height; it therefore calls density(H) and pressure(H) with H
+/// directly (to start at a geometric altitude, convert once).
+///
+/// Layers (US76; PARAMETERS.md §8): base H_b [km'] 0, 11, 20, 32; base temperature
+/// T_b [K] 288.15, 216.65, 216.65, 228.65; gradient L_b [K/km'] -6.5, 0, +1.0, +2.8 (the last up
+/// to 47 km'). Base pressures are not copied from the tables but chained from p0 = 101325 Pa with
+/// the layer formulas below, so p(H) is continuous to rounding (its derivative -rho g0 too); they
+/// reproduce the tabulated 22632.06, 5474.889 and 868.0187 Pa to their 7 digits (tested).
+///   L != 0:  T = T_b + L (H - H_b),  p = p_b (T_b / T)^(g0 M0 / (R* L))
+///   L == 0:  T = T_b,                p = p_b exp(-g0 M0 (H - H_b) / (R* T_b))
+///   rho = p M0 / (R* T),  a = sqrt(gamma R* T / M0)
+/// with R* = 8314.32 J/(kmol K), M0 = 28.9644 kg/kmol (PARAMETERS.md §8), g0 = 9.80665 m/s^2,
+/// gamma = 1.4 (the ratio of specific heats US76 uses for the speed of sound). These formulas
+/// satisfy the hydrostatic equation dp/dH = -rho g0 exactly, which the airship's buoyancy potential
+/// V p(H) relies on (models/atmospheric_buoyancy.hpp).
+///
+/// Constant-density option: rho = const, T = const (default 288.15 K, for the speed of sound),
+/// and the hydrostatic pressure p = p0 - rho g0 H, so the same buoyancy potential reduces to
+/// mechanics/buoyancy.hpp.
+///
+/// Sources: U.S. Standard Atmosphere, 1976 (NOAA, NASA, USAF; Washington DC, 1976), read
+/// second-hand through the layer table of PARAMETERS.md §8 (Wolfram System Modeler's US76
+/// implementation, US76 code tables, MathWorks atmosisa docs); the 1976 document itself was not
+/// consulted.
 #pragma once
 
 #include <cmath>

@@ -1,21 +1,23 @@
-// liedyn/models/atmospheric_buoyancy.hpp: buoyancy rho(H) V g0 at the centre of volume, with the
-// density of an Atmosphere at the current altitude - a Potential on SE3 (mechanics/potential.hpp)
-// whose energy is consistent with the altitude-varying density, so energy is conserved.
-//
-// The body origin O is the centre of volume (CV). H = H0 - p_z is the geopotential altitude of
-// the CV (p_z: NED down coordinate of O; H0: altitude of the NED origin). In this flat-Earth,
-// uniform-g0 model the vertical coordinate is geopotential height (models/atmosphere.hpp). Then
-//   Pi_b(g) = -integral_{H0}^{H} rho(h) V g0 dh = V (p(H) - p(H0))
-// because the atmosphere's pressure is hydrostatic, dp/dH = -rho g0 (exactly, for the ISA
-// layer formulas and for the constant-density model). Its left-trivialised differential is
-//   g^*dPi_b = (0, rho(H) V g0 Gamma),   Gamma = R^T e3,
-// i.e. the wrench -g^*dPi_b = (0, -rho V g0 Gamma): the upward force rho V g0 at O, no moment
-// (THEORY.md §2, buoyancy row with s = 0). With a constant-density Atmosphere p(H) = p0 - rho g0 H,
-// so Pi_b = rho V g0 e3.p: exactly Buoyancy<SE3> of mechanics/buoyancy.hpp with s = 0 (tested).
-// Neglected: the shift of the centre of buoyancy by the density gradient across the hull (for a
-// spheroid of radius b it is b^2 / (5 H_s) upward, H_s ~ 8 km the density scale height: 0.6 mm
-// for b = 5 m) and the lifting gas's expansion (V constant: a pressure-tight envelope, or
-// ballonets that keep the displaced volume fixed).
+/// \file
+/// liedyn/models/atmospheric_buoyancy.hpp: buoyancy rho(H) V g0 at the centre of volume, with the
+/// density of an Atmosphere at the current altitude - a Potential on SE3 (mechanics/potential.hpp)
+/// whose energy is consistent with the altitude-varying density, so energy is conserved.
+///
+/// The body origin O is the centre of volume (CV). H = H0 - p_z is the geopotential altitude of
+/// the CV (p_z: NED down coordinate of O; H0: altitude of the NED origin). In this flat-Earth,
+/// uniform-g0 model the vertical coordinate is geopotential height (models/atmosphere.hpp). Then
+///   Pi_b(g) = -integral_{H0}^{H} rho(h) V g0 dh = V (p(H) - p(H0))
+/// because the atmosphere's pressure is hydrostatic, dp/dH = -rho g0 (exactly, for the ISA
+/// layer formulas and for the constant-density model). Its left-trivialised differential is
+///   g^*dPi_b = (0, rho(H) V g0 Gamma),   Gamma = R^T e3,
+/// i.e. the wrench -g^*dPi_b = (0, -rho V g0 Gamma): the upward force rho V g0 at O, no moment
+/// (THEORY.md §2, buoyancy row with s = 0). With a constant-density Atmosphere
+/// p(H) = p0 - rho g0 H, so Pi_b = rho V g0 e3.p: exactly Buoyancy<SE3> of
+/// mechanics/buoyancy.hpp with s = 0 (tested).
+/// Neglected: the shift of the centre of buoyancy by the density gradient across the hull (for a
+/// spheroid of radius b it is b^2 / (5 H_s) upward, H_s ~ 8 km the density scale height: 0.6 mm
+/// for b = 5 m) and the lifting gas's expansion (V constant: a pressure-tight envelope, or
+/// ballonets that keep the displaced volume fixed).
 #pragma once
 
 #include <Eigen/Core>

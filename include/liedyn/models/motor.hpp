@@ -1,13 +1,14 @@
-// liedyn/models/motor.hpp: first-order rotor-speed dynamics with separate time constants for
-// speeding up and slowing down, and speed limits (the RotorS motor model, PARAMETERS.md §2:
-// rotors_gazebo_plugins common.h first-order filter; RotorPy multirotor.py l.281 with one tau).
-//   W_c = clamp(W_cmd, W_min, W_max),  W' = (W_c - W) / tau,
-//   tau = tau_up when W_c > W (accelerating), tau_down otherwise.
-// W' is continuous in W (it is 0 where tau switches), so a fixed-step integrator keeps its
-// order. The speeds are part of the vehicle's state and are integrated in the same step as the
-// body (models/quadrotor.hpp). Analytic step response (the tests' oracle):
-//   W(t) = W_c + (W(0) - W_c) exp(-t / tau).
-// Speeds in rad/s, times in s.
+/// \file
+/// liedyn/models/motor.hpp: first-order rotor-speed dynamics with separate time constants for
+/// speeding up and slowing down, and speed limits (the RotorS motor model, PARAMETERS.md §2:
+/// rotors_gazebo_plugins common.h first-order filter; RotorPy multirotor.py l.281 with one tau).
+///   W_c = clamp(W_cmd, W_min, W_max),  W' = (W_c - W) / tau,
+///   tau = tau_up when W_c > W (accelerating), tau_down otherwise.
+/// W' is continuous in W (it is 0 where tau switches), so a fixed-step integrator keeps its
+/// order. The speeds are part of the vehicle's state and are integrated in the same step as the
+/// body (models/quadrotor.hpp). Analytic step response (the tests' oracle):
+///   W(t) = W_c + (W(0) - W_c) exp(-t / tau).
+/// Speeds in rad/s, times in s.
 #pragma once
 
 #include <cmath>

@@ -1,21 +1,22 @@
-// liedyn/models/quadrotor.hpp: the quadrotor of the seed (§5.1; THEORY.md §5) as an
-// instantiation of EulerPoincare on SE(3), plus its actuator states, as a System
-// (integrate/system.hpp).
-// Frames: inertial NED (gravity +g e3), body FRD; origin O at the centre of mass, so
-// I = diag(J, m I3) and the potential is -m g e3 . p (wrench (0, m g R^T e3)).
-//   Mechanics   EulerPoincare<SE3, Inertia, UniformGravity, QuadrotorLoads>  (eq. 19):
-//               J w' = J w x w + tau,   m v' = m v x w + m g R^T e3 + F,
-//               (tau, F) = b + f from models/quadrotor_loads.hpp (rotor thrust and yaw
-//               reaction, rotor drag, body drag, rotor spin momentum, wind).
-//   Actuation   kRotorSpeed: state StateSpace<SE3, 6 + N>, x = (xi, W_1..W_N); the input is the
-//               commanded rotor speeds [rad/s]; W' from models/motor.hpp; T_i = k_f W_i |W_i|.
-//               kRotorThrust: state StateSpace<SE3, 6>, x = xi; the input is the rotor thrusts
-//               [N] (clamped to the actuator's ThrustLimits) - a thrust-level vehicle such as
-//               Lee et al. 2010, which publishes no motor data (ERRATA, issue 5).
-// derivative() = (xi, xi', W'): it calls the mechanics' acceleration() with the rotor state as
-// the loads' input and appends the motor derivatives (composition: the body and the motors
-// are integrated in the same step). Outputs: hover trim, IMU (specific force and angular rate,
-// body axes), energy, rotor shaft power.
+/// \file
+/// liedyn/models/quadrotor.hpp: the quadrotor of the seed (§5.1; THEORY.md §5) as an
+/// instantiation of EulerPoincare on SE(3), plus its actuator states, as a System
+/// (integrate/system.hpp).
+/// Frames: inertial NED (gravity +g e3), body FRD; origin O at the centre of mass, so
+/// I = diag(J, m I3) and the potential is -m g e3 . p (wrench (0, m g R^T e3)).
+///   Mechanics   EulerPoincare<SE3, Inertia, UniformGravity, QuadrotorLoads>  (eq. 19):
+///               J w' = J w x w + tau,   m v' = m v x w + m g R^T e3 + F,
+///               (tau, F) = b + f from models/quadrotor_loads.hpp (rotor thrust and yaw
+///               reaction, rotor drag, body drag, rotor spin momentum, wind).
+///   Actuation   kRotorSpeed: state StateSpace<SE3, 6 + N>, x = (xi, W_1..W_N); the input is the
+///               commanded rotor speeds [rad/s]; W' from models/motor.hpp; T_i = k_f W_i |W_i|.
+///               kRotorThrust: state StateSpace<SE3, 6>, x = xi; the input is the rotor thrusts
+///               [N] (clamped to the actuator's ThrustLimits) - a thrust-level vehicle such as
+///               Lee et al. 2010, which publishes no motor data (ERRATA, issue 5).
+/// derivative() = (xi, xi', W'): it calls the mechanics' acceleration() with the rotor state as
+/// the loads' input and appends the motor derivatives (composition: the body and the motors
+/// are integrated in the same step). Outputs: hover trim, IMU (specific force and angular rate,
+/// body axes), energy, rotor shaft power.
 #pragma once
 
 #include <cmath>

@@ -1,15 +1,16 @@
-// liedyn/models/quadrotor_loads.hpp: the quadrotor's non-conservative loads b(g, xi) + f(u) as a
-// Forces of mechanics/forces.hpp (THEORY.md §5), body FRD axes, (torque about O, force),
-// O = centre of mass:
-//   rotor thrust and yaw reaction   sum_i (s_i x (-T_i e3) - sigma_i kappa_i T_i e3, -T_i e3)
-//                                   (models/rotor.hpp)
-//   rotor drag (H-force)            sum_i (s_i x H_i, H_i), H_i = -|W_i| diag(k_d,k_d,k_z) v_i
-//                                   (models/rotor_drag.hpp)
-//   body drag                       (0, -|v_air| diag(c) v_air)        (models/body_drag.hpp)
-//   rotor spin momentum             (h_r x omega - h_r', 0)            (models/rotor_momentum.hpp)
-// with v_air = v - R^T wind(p, t) (models/wind.hpp). Its Input is the rotor state the loads
-// depend on: thrusts T_i [N], speeds W_i [rad/s] and spin accelerations W_i' [rad/s^2]. A
-// thrust-level vehicle passes zero speeds: rotor drag and spin momentum then vanish.
+/// \file
+/// liedyn/models/quadrotor_loads.hpp: the quadrotor's non-conservative loads b(g, xi) + f(u) as a
+/// Forces of mechanics/forces.hpp (THEORY.md §5), body FRD axes, (torque about O, force),
+/// O = centre of mass:
+///   rotor thrust and yaw reaction   sum_i (s_i x (-T_i e3) - sigma_i kappa_i T_i e3, -T_i e3)
+///                                   (models/rotor.hpp)
+///   rotor drag (H-force)            sum_i (s_i x H_i, H_i), H_i = -|W_i| diag(k_d,k_d,k_z) v_i
+///                                   (models/rotor_drag.hpp)
+///   body drag                       (0, -|v_air| diag(c) v_air)        (models/body_drag.hpp)
+///   rotor spin momentum             (h_r x omega - h_r', 0)            (models/rotor_momentum.hpp)
+/// with v_air = v - R^T wind(p, t) (models/wind.hpp). Its Input is the rotor state the loads
+/// depend on: thrusts T_i [N], speeds W_i [rad/s] and spin accelerations W_i' [rad/s^2]. A
+/// thrust-level vehicle passes zero speeds: rotor drag and spin momentum then vanish.
 #pragma once
 
 #include <Eigen/Core>

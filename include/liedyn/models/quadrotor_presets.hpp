@@ -1,19 +1,20 @@
-// liedyn/models/quadrotor_presets.hpp: quadrotor parameter sets with their sources
-// (PARAMETERS.md §1-§4, ERRATA issue 5). Every number cites the file and line it comes from.
-// Frames: the sources' z-up body frames (RotorPy, RotorS: FLU) are converted to FRD by negating
-// y and z of every position; a rotor's spin seen from above is unchanged (PARAMETERS.md, Frames).
-//
-//   crazyflie2()   Bitcraze Crazyflie 2.x as in RotorPy, quad X, motors.
-//                  [RotorPy] spencerfolk/rotorpy@9b760b8, rotorpy/vehicles/crazyflie_params.py
-//                  (tau_m = 0.072 s is the value at RotorPy HEAD; it was 0.005 s before commit
-//                  2499cab, 2026-03-10).
-//   hummingbird()  AscTec Hummingbird as in RotorS, quad +, motors.
-//                  [RotorS] ethz-asl/rotors_simulator@cd813b7,
-//                  rotors_description/urdf/hummingbird.xacro (HB below).
-//   lee2010()      Lee, Leok, McClamroch, "Geometric tracking control of a quadrotor UAV on
-//                  SE(3)", CDC 2010, pp. 5420-5425, Sec. IV (p. 5424): thrust-level (no motor
-//                  data published), ideal thrusts of either sign. The moment/thrust ratio is the
-//                  CDC value 8.004e-4 m (arXiv:1003.2005v4 prints 8.004e-3 m).
+/// \file
+/// liedyn/models/quadrotor_presets.hpp: quadrotor parameter sets with their sources
+/// (PARAMETERS.md §1-§4, ERRATA issue 5). Every number cites the file and line it comes from.
+/// Frames: the sources' z-up body frames (RotorPy, RotorS: FLU) are converted to FRD by negating
+/// y and z of every position; a rotor's spin seen from above is unchanged (PARAMETERS.md, Frames).
+///
+///   crazyflie2()   Bitcraze Crazyflie 2.x as in RotorPy, quad X, motors.
+///                  [RotorPy] `spencerfolk/rotorpy@9b760b8`, rotorpy/vehicles/crazyflie_params.py
+///                  (tau_m = 0.072 s is the value at RotorPy HEAD; it was 0.005 s before commit
+///                  2499cab, 2026-03-10).
+///   hummingbird()  AscTec Hummingbird as in RotorS, quad +, motors.
+///                  [RotorS] `ethz-asl/rotors_simulator@cd813b7`,
+///                  rotors_description/urdf/hummingbird.xacro (HB below).
+///   lee2010()      Lee, Leok, McClamroch, "Geometric tracking control of a quadrotor UAV on
+///                  SE(3)", CDC 2010, pp. 5420-5425, Sec. IV (p. 5424): thrust-level (no motor
+///                  data published), ideal thrusts of either sign. The moment/thrust ratio is the
+///                  CDC value 8.004e-4 m (arXiv:1003.2005v4 prints 8.004e-3 m).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,24 +1,27 @@
-// liedyn/models/quadrotor_trim.hpp: the trims of models/quadrotor.hpp (rotor-speed actuation).
-//   hover: Quadrotor::hover_trim (the quadrotor's own, reused: least-norm thrusts giving m g and
-//     no moment, motor state = command), re-exported as quadrotor_hover_trim.
-//   steady level flight at ground speed V [m/s] and heading psi [rad], no wind: a TrimMap for the
-//     generic solver of analysis/trim.hpp (which this header does not include: models/ depends
-//     on mechanics/ only, DESIGN.md), in the style of models/airship_trim.hpp. Use:
-//
-//       QuadrotorLevelFlight<double> level(quad, V, psi, altitude);
-//       Eigen::Matrix<double, 6, 1> z = level.initial_guess();
-//       TrimOptions<double> options; TrimReport<double> report;
-//       Status s = trim(quad, level, 0.0, z, options, report);
-//       QuadrotorTrim<double> result;
-//       if (ok(s)) s = level.result(z, result);   // kNoSolution beyond the rotor-speed limits
-//
-// Unknowns z = (phi, theta, W_1..W_4): roll and pitch (R = Rz(psi) Ry(theta) Rx(phi), yaw held at
-// the heading) and the rotor speeds, commanded = motor state (so the motor rates vanish). The
-// operating point: omega = 0, body velocity R^T (V cos psi, V sin psi, 0). Residuals: the twist
-// rate xi' (6): thrust and tilt balance gravity and the body and rotor drag; the differential
-// speeds balance the drag moments. result() returns kNoSolution when a speed is outside
-// [speed_min, speed_max] (no trim within the thrust limits); the solver returns kNoSolution when
-// it finds no root from the guess.
+/// \file
+/// liedyn/models/quadrotor_trim.hpp: the trims of models/quadrotor.hpp (rotor-speed actuation).
+///   hover: Quadrotor::hover_trim (the quadrotor's own, reused: least-norm thrusts giving m g and
+///     no moment, motor state = command), re-exported as quadrotor_hover_trim.
+///   steady level flight at ground speed V [m/s] and heading psi [rad], no wind: a TrimMap for the
+///     generic solver of analysis/trim.hpp (which this header does not include: models/ depends
+///     on mechanics/ only, DESIGN.md), in the style of models/airship_trim.hpp. Use:
+///
+/// \code
+///       QuadrotorLevelFlight<double> level(quad, V, psi, altitude);
+///       Eigen::Matrix<double, 6, 1> z = level.initial_guess();
+///       TrimOptions<double> options; TrimReport<double> report;
+///       Status s = trim(quad, level, 0.0, z, options, report);
+///       QuadrotorTrim<double> result;
+///       if (ok(s)) s = level.result(z, result);   // kNoSolution beyond the rotor-speed limits
+/// \endcode
+///
+/// Unknowns z = (phi, theta, W_1..W_4): roll and pitch (R = Rz(psi) Ry(theta) Rx(phi), yaw held at
+/// the heading) and the rotor speeds, commanded = motor state (so the motor rates vanish). The
+/// operating point: omega = 0, body velocity R^T (V cos psi, V sin psi, 0). Residuals: the twist
+/// rate xi' (6): thrust and tilt balance gravity and the body and rotor drag; the differential
+/// speeds balance the drag moments. result() returns kNoSolution when a speed is outside
+/// [speed_min, speed_max] (no trim within the thrust limits); the solver returns kNoSolution when
+/// it finds no root from the guess.
 #pragma once
 
 #include <cmath>

@@ -1,28 +1,29 @@
-// liedyn/models/rotor.hpp: the rotors of a multirotor as a list, and the allocation matrix
-// from rotor thrusts to the body wrench they produce (THEORY.md §5).
-// Frames: body FRD (x forward, y right, z down), origin O at the centre of mass.
-// Rotor i sits at body point s_i [m] (its hub), pushes with thrust T_i >= 0 along -e3 body
-// ("up"), and spins with sign sigma_i = +1 when it turns positively about +z body, i.e.
-// CLOCKWISE SEEN FROM ABOVE; sigma_i = -1 is counter-clockwise seen from above. Its wrench on
-// the body, (torque about O, force) in body axes, is (THEORY.md §5)
-//   force  -T_i e3,    torque  s_i x (-T_i e3) - sigma_i kappa_i T_i e3,
-// the last term being the reaction of the rotor's aerodynamic drag torque, kappa_i = k_m / k_f
-// [m] its torque/thrust ratio. With rotor speed W_i [rad/s]: T_i = k_f W_i^2 [N],
-// drag torque k_m W_i^2 [N m].
-// So a clockwise rotor (sigma = +1) yaws the body counter-clockwise seen from above (negative
-// yaw about +z down), as PX4's KM sign says: "a positive value for a rotor with CCW rotation"
-// gives a positive yaw moment (PX4-Autopilot src/modules/control_allocator/module.yaml).
-//
-// Layouts (PARAMETERS.md §4, §2):
-//   quad_x_rotors:    PX4 quad X numbering (4001_quad_x; PX4-Autopilot
-//                     docs/en/dev_airframes/adding_a_new_frame.md): index 0..3 = PX4 motor 1..4
-//                     0 front-right CCW, 1 rear-left CCW, 2 front-left CW, 3 rear-right CW,
-//                     at (+-a, +-a, 0), a = arm / sqrt(2).
-//   quad_plus_rotors: RotorS Hummingbird numbering (rotors_description/urdf/hummingbird.xacro
-//                     l.69-155, frame converted FLU -> FRD): 0 front CW, 1 left CCW, 2 back CW,
-//                     3 right CCW, at arm length on the body axes.
-// Allocation: allocation_matrix (6 x N, thrusts -> (torque, force)) and
-// thrust_moment_matrix (4 x N, thrusts -> (collective thrust T = sum T_i, M_x, M_y, M_z)).
+/// \file
+/// liedyn/models/rotor.hpp: the rotors of a multirotor as a list, and the allocation matrix
+/// from rotor thrusts to the body wrench they produce (THEORY.md §5).
+/// Frames: body FRD (x forward, y right, z down), origin O at the centre of mass.
+/// Rotor i sits at body point s_i [m] (its hub), pushes with thrust T_i >= 0 along -e3 body
+/// ("up"), and spins with sign sigma_i = +1 when it turns positively about +z body, i.e.
+/// CLOCKWISE SEEN FROM ABOVE; sigma_i = -1 is counter-clockwise seen from above. Its wrench on
+/// the body, (torque about O, force) in body axes, is (THEORY.md §5)
+///   force  -T_i e3,    torque  s_i x (-T_i e3) - sigma_i kappa_i T_i e3,
+/// the last term being the reaction of the rotor's aerodynamic drag torque, kappa_i = k_m / k_f
+/// [m] its torque/thrust ratio. With rotor speed W_i [rad/s]: T_i = k_f W_i^2 [N],
+/// drag torque k_m W_i^2 [N m].
+/// So a clockwise rotor (sigma = +1) yaws the body counter-clockwise seen from above (negative
+/// yaw about +z down), as PX4's KM sign says: "a positive value for a rotor with CCW rotation"
+/// gives a positive yaw moment (PX4-Autopilot src/modules/control_allocator/module.yaml).
+///
+/// Layouts (PARAMETERS.md §4, §2):
+///   quad_x_rotors:    PX4 quad X numbering (4001_quad_x; PX4-Autopilot
+///                     docs/en/dev_airframes/adding_a_new_frame.md): index 0..3 = PX4 motor 1..4
+///                     0 front-right CCW, 1 rear-left CCW, 2 front-left CW, 3 rear-right CW,
+///                     at (+-a, +-a, 0), a = arm / sqrt(2).
+///   quad_plus_rotors: RotorS Hummingbird numbering (rotors_description/urdf/hummingbird.xacro
+///                     l.69-155, frame converted FLU -> FRD): 0 front CW, 1 left CCW, 2 back CW,
+///                     3 right CCW, at arm length on the body axes.
+/// Allocation: allocation_matrix (6 x N, thrusts -> (torque, force)) and
+/// thrust_moment_matrix (4 x N, thrusts -> (collective thrust T = sum T_i, M_x, M_y, M_z)).
 #pragma once
 
 #include <array>

@@ -1,14 +1,15 @@
-// liedyn/models/rotor_drag.hpp: rotor drag ("H-force"), linear in rotor speed times the hub's
-// air-relative velocity, as in RotorPy (PARAMETERS.md §1: rotorpy/vehicles/multirotor.py
-// l.338, l.348) and RotorS (PARAMETERS.md §2: gazebo_motor_model.cpp l.440-451).
-//   v_i = v_air + omega x s_i                       hub air-relative velocity, body axes
-//   H_i = -|W_i| diag(k_d, k_d, k_z) v_i            applied at the hub s_i (body axes)
-//   wrench_i = (s_i x H_i, H_i)                     (torque about O, force)
-// v_air = v - R^T w_n is the body's air-relative velocity (v the body-axis velocity of O, w_n
-// the wind in NED). k_d [N/((rad/s)(m/s)) = kg/rad] acts in the rotor plane (RotorPy k_d,
-// RotorS rotor_drag_coefficient), k_z along the rotor axis (RotorPy's "induced inflow" k_z;
-// RotorS has none: k_z = 0). The rotor axis is body z for every rotor of this model.
-// The matrix diag(k_d, k_d, k_z) is the same in FLU and FRD, so RotorPy's numbers carry over.
+/// \file
+/// liedyn/models/rotor_drag.hpp: rotor drag ("H-force"), linear in rotor speed times the hub's
+/// air-relative velocity, as in RotorPy (PARAMETERS.md §1: rotorpy/vehicles/multirotor.py
+/// l.338, l.348) and RotorS (PARAMETERS.md §2: gazebo_motor_model.cpp l.440-451).
+///   v_i = v_air + omega x s_i                       hub air-relative velocity, body axes
+///   H_i = -|W_i| diag(k_d, k_d, k_z) v_i            applied at the hub s_i (body axes)
+///   wrench_i = (s_i x H_i, H_i)                     (torque about O, force)
+/// v_air = v - R^T w_n is the body's air-relative velocity (v the body-axis velocity of O, w_n
+/// the wind in NED). k_d [N/((rad/s)(m/s)) = kg/rad] acts in the rotor plane (RotorPy k_d,
+/// RotorS rotor_drag_coefficient), k_z along the rotor axis (RotorPy's "induced inflow" k_z;
+/// RotorS has none: k_z = 0). The rotor axis is body z for every rotor of this model.
+/// The matrix diag(k_d, k_d, k_z) is the same in FLU and FRD, so RotorPy's numbers carry over.
 #pragma once
 
 #include <cmath>

@@ -1,13 +1,14 @@
-// liedyn/models/rotor_momentum.hpp: the torque on the body from the rotors' spin angular
-// momentum (THEORY.md §5): with every rotor spinning about body z,
-//   h_r = J_r sum_i sigma_i W_i e3,     torque = h_r x omega - h_r'
-// from d/dt(J omega + h_r) = (J omega + h_r) x omega + tau. The first term is the gyroscopic
-// torque (a spinning rotor plus a body rate gives a torque by the right-hand rule: sigma W e3
-// with a roll rate p e1 gives +J_r sigma W p e2); the second is the reaction to spinning a
-// rotor up or down, h_r' = J_r sum_i sigma_i W_i' e3. sigma_i: rotors.hpp (+1 = clockwise seen
-// from above = positive about +z body). J_r [kg m^2] is one rotor's inertia about its axis
-// (rotor and motor bell), W [rad/s], W' [rad/s^2], omega [rad/s] body axes. The torque does no
-// work on the body's rotation except through h_r' (omega . (h_r x omega) = 0).
+/// \file
+/// liedyn/models/rotor_momentum.hpp: the torque on the body from the rotors' spin angular
+/// momentum (THEORY.md §5): with every rotor spinning about body z,
+///   h_r = J_r sum_i sigma_i W_i e3,     torque = h_r x omega - h_r'
+/// from d/dt(J omega + h_r) = (J omega + h_r) x omega + tau. The first term is the gyroscopic
+/// torque (a spinning rotor plus a body rate gives a torque by the right-hand rule: sigma W e3
+/// with a roll rate p e1 gives +J_r sigma W p e2); the second is the reaction to spinning a
+/// rotor up or down, h_r' = J_r sum_i sigma_i W_i' e3. sigma_i: rotors.hpp (+1 = clockwise seen
+/// from above = positive about +z body). J_r [kg m^2] is one rotor's inertia about its axis
+/// (rotor and motor bell), W [rad/s], W' [rad/s^2], omega [rad/s] body axes. The torque does no
+/// work on the body's rotation except through h_r' (omega . (h_r x omega) = 0).
 #pragma once
 
 #include <Eigen/Core>

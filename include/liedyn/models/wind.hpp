@@ -1,10 +1,11 @@
-// liedyn/models/wind.hpp: wind fields for the models' air-relative velocity.
-// A Wind is any type with
-//   Eigen::Matrix<Scalar, 3, 1> operator()(const Eigen::Matrix<Scalar, 3, 1>& p_n,
-//                                          const Scalar& t) const noexcept;
-// returning the air velocity [m/s] in NED at the NED position p_n [m] and time t [s] (the
-// direction the air moves TO: a wind "from the north" is (-w, 0, 0)). Provided: ConstantWind
-// (the default, zero unless set) and WindField (any noexcept callable of position and time).
+/// \file
+/// liedyn/models/wind.hpp: wind fields for the models' air-relative velocity.
+/// A Wind is any type with
+///   Eigen::Matrix<Scalar, 3, 1> operator()(const Eigen::Matrix<Scalar, 3, 1>& p_n,
+///                                          const Scalar& t) const noexcept;
+/// returning the air velocity [m/s] in NED at the NED position p_n [m] and time t [s] (the
+/// direction the air moves TO: a wind "from the north" is (-w, 0, 0)). Provided: ConstantWind
+/// (the default, zero unless set) and WindField (any noexcept callable of position and time).
 #pragma once
 
 #include <type_traits>
