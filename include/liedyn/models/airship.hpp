@@ -33,6 +33,7 @@
 ///   body point s_p, torque s_p x F. The two propellers act as one (no differential thrust).
 /// * Servos: first-order lags with time constant T_s towards the command clipped to +-limit; the
 ///   aerodynamics use the servo position clipped to the same limit.
+///
 /// Commands beyond their limits are clipped (saturate() reports kSaturated); check_input() only
 /// rejects non-finite commands (kNotFinite).
 ///

@@ -141,7 +141,7 @@ class AirshipAerodynamics {
   /// Gauss-Chebyshev nodes of the cross-flow integral.
   static constexpr int kNodes = 16;
 
-  /// All coefficients zero (no loads) and no hull; build a real one with make().
+  /// All coefficients zero (no loads) on a unit placeholder hull; build a real one with make().
   AirshipAerodynamics() noexcept { set_nodes(); }
 
   /// length, diameter [m] of the (equivalent ellipsoidal) hull, volume [m^3].

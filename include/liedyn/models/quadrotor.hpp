@@ -96,7 +96,7 @@ struct QuadrotorParams {
   ActuatorParams actuator{};
   /// One rotor's inertia about its spin axis [kg m^2] (0: no spin-momentum torque).
   Scalar rotor_inertia = Scalar(0);
-  RotorDragParams<Scalar> rotor_drag{};  ///< rotor (induced) drag; zero by default
+  RotorDragParams<Scalar> rotor_drag{};  ///< rotor drag (H-force); zero by default
   BodyDragParams<Scalar> body_drag{};    ///< airframe drag; zero by default
   /// Gravity [m/s^2], acting along +e3 (NED).
   Scalar gravity = Scalar(kStandardGravity<Scalar>);

@@ -49,7 +49,8 @@ class QuadrotorLoads {
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;  ///< 3-vector, FRD
   using Tangent = typename Group::Tangent;      ///< twist or wrench, angular first, FRD
 
-  /// No rotors and no drag (zero loads), holding `wind`; set the vehicle with set_vehicle().
+  /// Zero loads (zero allocation matrix, no drag, no rotor inertia) holding `wind`; set the
+  /// vehicle with set_vehicle().
   explicit QuadrotorLoads(const WindT& wind = WindT()) noexcept
       : allocation_(Eigen::Matrix<Scalar, 6, N>::Zero()), wind_(wind) {}
   /// The loads of the given rotors, drag, one rotor's spin inertia [kg m^2] and wind (not

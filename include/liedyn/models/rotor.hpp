@@ -39,7 +39,7 @@
 namespace liedyn {
 
 /// One rotor of a multirotor, body FRD axes, origin at the centre of mass: it pushes with
-/// thrust T >= 0 along -e3 body ("up") and its wrench on the body (torque about the centre of
+/// thrust T along -e3 body ("up") and its wrench on the body (torque about the centre of
 /// mass, force) is (s x (-T e3) - spin kappa T e3, -T e3) (THEORY.md §5).
 template <typename Scalar>
 struct Rotor {
