@@ -267,7 +267,8 @@ Status geometric_control(const typename SE3<Scalar>::Element& g,
 }
 
 /// The same at a System state whose vector part starts with the twist (a StateSpace<SE3, N>
-/// state with N >= 6, e.g. Quadrotor::State).
+/// state with N >= 6, e.g. Quadrotor::State), with the same Status values and the same `out`
+/// guarantee.
 template <typename StateT, typename Scalar>
 Status geometric_control(const StateT& y, const TrajectoryPoint<Scalar>& ref,
                          const GeometricGains<Scalar>& gains,
