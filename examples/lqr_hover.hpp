@@ -1,0 +1,175 @@
+// examples/lqr_hover.hpp: the design and the simulation of examples/lqr_hover.cpp, reusable by
+// its test (tests/examples/lqr_hover_test.cpp). An LQR hover controller for the Hummingbird
+// quadrotor designed from the discrete linearisation (analysis/discretize.hpp: A_d, B_d of one
+// CG4 step in the local coordinates delta = (log(g0^-1 g), x - x0), motor states included), flown
+// on the full nonlinear model with motor lag (tau_up 12.5 ms, tau_down 25 ms), against the
+// Lee-Leok-McClamroch geometric controller (control/geometric_controller.hpp + mixer), after a
+// roll disturbance (30 degrees) at hover. run() returns the settling time (attitude error below
+// 5 % of 30 deg for good) and the overshoot (largest roll of the opposite sign, % of 30 deg) of
+// both, and hands every sample to an observer (the example writes them to lqr_hover.csv).
+// The Riccati equation is solved by a plain fixed-size iteration (P <- Q + A^T P (A - B K)): a
+// 16-state design needs nothing more, and liedyn stays dependency-free (Eigen only).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "liedyn/analysis/discretize.hpp"
+#include "liedyn/control/geometric_controller.hpp"
+#include "liedyn/control/mixer.hpp"
+#include "liedyn/core/status.hpp"
+#include "liedyn/integrate/crouch_grossman.hpp"
+#include "liedyn/models/quadrotor.hpp"
+#include "liedyn/models/quadrotor_presets.hpp"
+
+namespace lqr_hover {
+
+using Quad = liedyn::Quadrotor<double>;
+using Mat = Eigen::Matrix<double, 16, 16>;
+using MatB = Eigen::Matrix<double, 16, 4>;
+using Gain = Eigen::Matrix<double, 4, 16>;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = 180.0 / kPi;
+constexpr double kDt = 0.005;
+constexpr int kSteps = 1000;            // 5 s
+constexpr double kRollDeg = 30.0;       // the disturbance; also the reference of the metrics
+constexpr double kBandDeg = 0.05 * 30.0;  // settled: attitude error below 5 % of 30 deg
+
+/// Discrete LQR by Riccati iteration; false if it does not converge.
+inline bool dlqr(const Mat& A, const MatB& B, const Mat& Q, const Eigen::Matrix4d& R,
+                 Gain& K) noexcept {
+  Mat P = Q;
+  for (int it = 0; it < 200000; ++it) {
+    const Eigen::Matrix4d S = R + B.transpose() * P * B;
+    K = S.ldlt().solve(B.transpose() * P * A);
+    const Mat Pn = Q + A.transpose() * P * (A - B * K);
+    const double change = (Pn - P).cwiseAbs().maxCoeff();
+    P = Pn;
+    if (change <= 1e-10 * P.cwiseAbs().maxCoeff()) return true;
+  }
+  return false;
+}
+
+struct Metrics {
+  double settling = 0.0;   // last time the attitude error was above kBandDeg [s]
+  double overshoot = 0.0;  // largest negative roll, % of 30 deg
+};
+
+/// One sample of both flights (what lqr_hover.csv holds).
+struct Sample {
+  double t = 0.0;                                         // [s]
+  Eigen::Vector3d attitude_lqr = Eigen::Vector3d::Zero();  // log(R0^T R) [deg]: roll, pitch, yaw
+  double dz_lqr = 0.0;                                    // altitude error (NED z) [m]
+  Eigen::Vector3d attitude_geo = Eigen::Vector3d::Zero();
+  double dz_geo = 0.0;
+};
+
+struct Result {
+  /// kOk, the first failing Status of the model, trim, discretisation, controller or a step, or
+  /// kDiverged when the Riccati iteration does not converge. The metrics are valid on kOk.
+  liedyn::Status status = liedyn::Status::kOk;
+  Metrics lqr;
+  Metrics geometric;
+};
+
+inline Eigen::Vector3d attitude_error(const Quad::State& y0, const Quad::State& y) noexcept {
+  return liedyn::SO3<double>::log(y0.g.R.transpose() * y.g.R);
+}
+
+/// Designs the LQR, flies both controllers from a `roll_deg` roll at hover for kSteps steps
+/// and calls observe(const Sample&) at every sample (kSteps + 1 of them, t = 0 included).
+template <typename Observer>
+Result run(Observer&& observe, double roll_deg = kRollDeg) noexcept {
+  using namespace liedyn;  // NOLINT(build/namespaces): example
+  Result res;
+  const QuadrotorParams<double> p = hummingbird<double>();
+  Quad q;
+  res.status = Quad::make(p, q);
+  if (!ok(res.status)) return res;
+  Quad::State y0;
+  Eigen::Vector4d u0;
+  res.status = q.hover_trim(Eigen::Vector3d(0.0, 0.0, -5.0), 0.0, y0, u0);
+  if (!ok(res.status)) return res;
+
+  // Design: discrete linearisation of one CG4 step at hover, then LQR.
+  Mat Ad;
+  MatB Bd;
+  res.status = discretize<CG4>(q, y0, u0, 0.0, kDt, Ad, Bd);
+  if (!ok(res.status)) return res;
+  Mat Q = Mat::Zero();
+  for (int i = 0; i < 3; ++i) {
+    Q(i, i) = 100.0;         // attitude
+    Q(3 + i, 3 + i) = 10.0;  // position
+    Q(6 + i, 6 + i) = 1.0;   // body rate
+    Q(9 + i, 9 + i) = 1.0;   // body velocity
+  }
+  const Eigen::Matrix4d R = Eigen::Matrix4d::Identity() * 1e-5;  // per (rad/s)^2 of command
+  Gain K;
+  if (!dlqr(Ad, Bd, Q, R, K)) {
+    res.status = Status::kDiverged;
+    return res;
+  }
+
+  // Geometric controller: Lee 2010's gains scaled to the Hummingbird (mass and inertia ratio).
+  GeometricGains<double> gains = lee2010_gains(p.mass);
+  gains.k_R = Eigen::Vector3d::Constant(8.81 * 0.007 / 0.0820);
+  gains.k_Omega = Eigen::Vector3d::Constant(2.54 * 0.007 / 0.0845);
+  const GeometricControllerParams<double> cp = controller_params(p);
+  Mixer<double, 4> mixer;
+  res.status = make_mixer(p, mixer);
+  if (!ok(res.status)) return res;
+  TrajectoryPoint<double> ref;
+  ref.position = y0.g.p;
+  ref.set_yaw(0.0);
+
+  // The disturbance: a roll at hover.
+  Quad::State start = y0;
+  start.g.R = y0.g.R * SO3<double>::exp(Eigen::Vector3d(roll_deg / kDeg, 0.0, 0.0));
+  Quad::State yl = start, yg = start;
+  Metrics ml, mg;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double t = k * kDt;
+    Sample s;
+    s.t = t;
+    s.attitude_lqr = attitude_error(y0, yl) * kDeg;
+    s.attitude_geo = attitude_error(y0, yg) * kDeg;
+    s.dz_lqr = yl.g.p(2) - y0.g.p(2);
+    s.dz_geo = yg.g.p(2) - y0.g.p(2);
+    observe(static_cast<const Sample&>(s));
+    if (s.attitude_lqr.norm() > kBandDeg) ml.settling = t;
+    if (s.attitude_geo.norm() > kBandDeg) mg.settling = t;
+    ml.overshoot = std::fmax(ml.overshoot, -s.attitude_lqr(0) / kRollDeg * 100.0);
+    mg.overshoot = std::fmax(mg.overshoot, -s.attitude_geo(0) / kRollDeg * 100.0);
+    if (k == kSteps) break;
+    // LQR: u = u0 - K delta, clipped to the motor range.
+    Eigen::Matrix<double, 16, 1> delta;
+    delta.head<6>() = SE3<double>::log(SE3<double>::compose(SE3<double>::inverse(y0.g), yl.g));
+    delta.tail<10>() = yl.x - y0.x;
+    Eigen::Vector4d ul = u0 - K * delta;
+    ul = ul.cwiseMax(p.actuator.speed_min).cwiseMin(p.actuator.speed_max);
+    // Geometric: wrench, then the mixer's rotor speeds.
+    GeometricControlOutput<double> c;
+    MixerOutput<double, 4> mix;
+    res.status = geometric_control(yg, ref, gains, cp, c);
+    if (!ok(res.status)) return res;
+    const Status sm = mixer.mix(c.thrust, c.moment, mix);
+    if (!ok(sm) && sm != Status::kSaturated) {
+      res.status = sm;
+      return res;
+    }
+    Quad::State nl, ng;
+    res.status = CG4<Quad>::step(q, yl, ul, t, kDt, nl);
+    if (!ok(res.status)) return res;
+    res.status = CG4<Quad>::step(q, yg, mix.speeds, t, kDt, ng);
+    if (!ok(res.status)) return res;
+    yl = nl;
+    yg = ng;
+  }
+  res.lqr = ml;
+  res.geometric = mg;
+  return res;
+}
+
+}  // namespace lqr_hover
