@@ -7,8 +7,8 @@
 # --specs=nosys.specs; then
 #   * reports the image's .text/.data/.bss (arm-none-eabi-size) and the code of the TU itself;
 #   * reports the worst stack depth of one step per vehicle and method (-fcallgraph-info=su,
-#     tests/embedded/stack_usage.py) and fails if a step reaches malloc/free/operator new, uses a
-#     dynamic stack frame or recurses;
+#     tests/embedded/stack_usage.cpp, built for the host) and fails if a step reaches
+#     malloc/free/operator new, uses a dynamic stack frame, recurses or passes the limit;
 #   * fails if the float objects reference any double-precision routine (__aeabi_d*, __aeabi_f2d,
 #     sin, sqrt, ...): software double arithmetic that -Wdouble-promotion cannot see.
 # Installs the toolchain when missing (apt-get, as root or with sudo). When it cannot be installed,
@@ -90,15 +90,18 @@ if ! arm-none-eabi-nm -u "$control" | awk '{print $2}' | grep -qE "$double_re"; 
   exit 1
 fi
 
-# The stack report is a developer tool in Python; CI stays Python-free (LIEDYN_ARM_STACK=0).
-if [ "${LIEDYN_ARM_STACK:-1}" = 1 ]; then
-  echo "::: worst stack depth of one step (-fcallgraph-info=su; libm's sinf/cosf/sqrtf not counted)"
-  python3 tests/embedded/stack_usage.py --root 'embedded_root_' \
-    --forbid 'malloc|free|calloc|realloc|operator new|operator delete|__aeabi_d' \
-    --limit "$STACK_LIMIT" "$objdir_step"/*.ci | grep -v '^ *+'
-else
-  echo "::: stack report skipped (LIEDYN_ARM_STACK=0; run bash cmake/ci_arm.sh for it)"
-fi
+# The stack report: tests/embedded/stack_usage.cpp, a host C++ tool (CI stays Python-free).
+echo "::: worst stack depth of one step (-fcallgraph-info=su; libm's sinf/cosf/sqrtf not counted)"
+host_cxx=${HOST_CXX:-c++}
+"$host_cxx" -std=c++17 -O2 tests/embedded/stack_usage.cpp -o "$BUILD_DIR/stack_usage"
+"$BUILD_DIR/stack_usage" --root 'embedded_root_' \
+  --forbid 'malloc|free|calloc|realloc|operator new|operator delete|__aeabi_d' \
+  --limit "$STACK_LIMIT" "$objdir_step"/*.ci >"$BUILD_DIR/stack_usage.txt" || {
+  cat "$BUILD_DIR/stack_usage.txt"
+  echo "ci_arm: stack check failed" >&2
+  exit 1
+}
+grep -v '^ *+' "$BUILD_DIR/stack_usage.txt"
 echo "::: heap routines in the image (reachable from the builders only, never from a step)"
 arm-none-eabi-nm "$BUILD_DIR/bare_metal_step" | awk '$3 ~ /^(malloc|_malloc_r|_sbrk|_Znwj|_Znaj)$/ {print "  " $3}'
 echo "ci_arm: done in $((SECONDS - start)) s"
