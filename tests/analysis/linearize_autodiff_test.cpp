@@ -1,8 +1,9 @@
 // tests/analysis/linearize_autodiff_test.cpp: analysis/linearize_autodiff.hpp against the central
 // finite differences of analysis/linearize.hpp (same local coordinates, same A and B) for the
-// quadrotor (hover trims, steady level flight, random states) and the airship (neutral hover,
-// random states); the airship's pitch and roll pendulum eigenvalues from the AD Jacobian against
-// THEORY.md §6.7; input checks. Prints the Jacobian error table ("[ jacobian ]" lines).
+// quadrotor (hover trims, steady level flight, random states); input checks. Prints the Jacobian
+// error table ("[ jacobian ]" lines). The airship's cases (neutral hover, level-flight trims,
+// random states) and its pitch-pendulum eigenvalues from the AD Jacobian against THEORY.md §6.7
+// are in linearize_autodiff_airship_test.cpp (a TU of its own: AD TUs compile slowly).
 #include "liedyn/analysis/linearize_autodiff.hpp"
 
 #include <algorithm>
