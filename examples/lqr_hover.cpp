@@ -6,9 +6,9 @@
 // and prints the settling time (attitude error below 5 % of 30 deg for good) and the overshoot
 // (largest roll of the opposite sign, % of 30 deg). Exit code 1 unless the LQR settles within
 // 2 s with an overshoot below 25 % (the self-check), 2 on a failure.
-#include <cstdio>
-
 #include "lqr_hover.hpp"
+
+#include <cstdio>
 
 int main() {
   std::FILE* csv = std::fopen("lqr_hover.csv", "w");

@@ -33,13 +33,13 @@ using Gain = Eigen::Matrix<double, 4, 16>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = 180.0 / kPi;
 constexpr double kDt = 0.005;
-constexpr int kSteps = 1000;            // 5 s
-constexpr double kRollDeg = 30.0;       // the disturbance; also the reference of the metrics
+constexpr int kSteps = 1000;              // 5 s
+constexpr double kRollDeg = 30.0;         // the disturbance; also the reference of the metrics
 constexpr double kBandDeg = 0.05 * 30.0;  // settled: attitude error below 5 % of 30 deg
 
 /// Discrete LQR by Riccati iteration; false if it does not converge.
-inline bool dlqr(const Mat& A, const MatB& B, const Mat& Q, const Eigen::Matrix4d& R,
-                 Gain& K) noexcept {
+inline bool dlqr(
+    const Mat& A, const MatB& B, const Mat& Q, const Eigen::Matrix4d& R, Gain& K) noexcept {
   Mat P = Q;
   for (int it = 0; it < 200000; ++it) {
     const Eigen::Matrix4d S = R + B.transpose() * P * B;
@@ -59,9 +59,9 @@ struct Metrics {
 
 /// One sample of both flights (what lqr_hover.csv holds).
 struct Sample {
-  double t = 0.0;                                         // [s]
+  double t = 0.0;                                          // [s]
   Eigen::Vector3d attitude_lqr = Eigen::Vector3d::Zero();  // log(R0^T R) [deg]: roll, pitch, yaw
-  double dz_lqr = 0.0;                                    // altitude error (NED z) [m]
+  double dz_lqr = 0.0;                                     // altitude error (NED z) [m]
   Eigen::Vector3d attitude_geo = Eigen::Vector3d::Zero();
   double dz_geo = 0.0;
 };

@@ -69,7 +69,8 @@ struct ShipInputMap {
 enum class Vehicle : std::uint8_t { kBlimp, kSkyship, kTheoryHull };
 
 const char* name_of(Vehicle v) {
-  return v == Vehicle::kBlimp ? "mpi_is_blimp" : (v == Vehicle::kSkyship ? "skyship_500" : "theory_test_hull");
+  return v == Vehicle::kBlimp ? "mpi_is_blimp"
+                              : (v == Vehicle::kSkyship ? "skyship_500" : "theory_test_hull");
 }
 
 /// How a preset is modified: `heavy` x the neutral mass at the origin altitude (0: the preset's
@@ -85,10 +86,10 @@ struct Variant {
 
 template <typename S>
 AirshipParameters<S> params(const Variant& c) {
-  AirshipParameters<S> p = c.vehicle == Vehicle::kBlimp
-                               ? mpi_is_blimp<S>()
-                               : (c.vehicle == Vehicle::kSkyship ? skyship_500<S>()
-                                                                 : theory_test_hull<S>());
+  AirshipParameters<S> p =
+      c.vehicle == Vehicle::kBlimp
+          ? mpi_is_blimp<S>()
+          : (c.vehicle == Vehicle::kSkyship ? skyship_500<S>() : theory_test_hull<S>());
   if (c.heavy > 0.0) {
     S m(0);
     EXPECT_EQ(neutral_mass(p, p.origin_altitude, m), Status::kOk);
@@ -134,10 +135,7 @@ struct Linearisations {
 };
 
 /// AD and FD A, B of the airship of `c` at (y, u); FD step `step`.
-Linearisations both(const Variant& c,
-                    const Ship::State& y,
-                    const Ship::Input& u,
-                    double step) {
+Linearisations both(const Variant& c, const Ship::State& y, const Ship::Input& u, double step) {
   const Ship s = ship(c);
   const Build build{c};
   Linearisations l;
@@ -258,8 +256,8 @@ TEST(LinearizeAutodiffAirshipTest, RandomStatesMatchFiniteDifferences) {
       for (int i = 3; i < 6; ++i) xi(i) = sc.speed * unit(rng);
       const double de = 0.8 * a.elevator_limit * unit(rng);
       const double dr = 0.8 * a.rudder_limit * unit(rng);
-      const Ship::State y = Ship::make_state(SE3<double>::Element{SO3<double>::exp(1.5 * w), pos},
-                                             xi, de, dr);
+      const Ship::State y =
+          Ship::make_state(SE3<double>::Element{SO3<double>::exp(1.5 * w), pos}, xi, de, dr);
       Ship::Input u;
       u.elevator = 0.8 * a.elevator_limit * unit(rng);
       u.rudder = 0.8 * a.rudder_limit * unit(rng);
@@ -335,8 +333,7 @@ TEST(LinearizeAutodiffAirshipTest, CostOfOneCallIsPrinted) {
   const auto t2 = std::chrono::steady_clock::now();
   const double us_ad = std::chrono::duration<double, std::micro>(t1 - t0).count() / kCalls;
   const double us_fd = std::chrono::duration<double, std::micro>(t2 - t1).count() / kCalls;
-  std::printf("[ cost     ] airship 14x14 + 14x4: AD %.1f us, FD %.1f us per call\n", us_ad,
-              us_fd);
+  std::printf("[ cost     ] airship 14x14 + 14x4: AD %.1f us, FD %.1f us per call\n", us_ad, us_fd);
   EXPECT_EQ(failures, 0);
   EXPECT_LT(relative(A_ad, A_fd), kRelTol);
 }

@@ -4,6 +4,8 @@
 // with less overshoot than the geometric controller, which itself settles within 1.6 s below
 // 40 %; the settling time and overshoot it reports are those of its own samples (recomputed here
 // from what the example writes to its CSV); with no disturbance both stay at hover.
+#include "../../examples/lqr_hover.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -11,7 +13,6 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "../../examples/lqr_hover.hpp"
 #include "liedyn/core/status.hpp"
 
 namespace {
@@ -78,9 +79,10 @@ TEST(LqrHoverExampleTest, LqrSettlesFromThirtyDegreeRollFasterThanGeometric) {
   EXPECT_DOUBLE_EQ(rl.overshoot, l.overshoot);
   EXPECT_DOUBLE_EQ(rg.settling, g.settling);
   EXPECT_DOUBLE_EQ(rg.overshoot, g.overshoot);
-  std::printf("[ lqr_hover ] end of run: |e_att| LQR %.2e deg, geometric %.2e deg; dz %.2e / "
-              "%.2e m\n",
-              end.attitude_lqr.norm(), end.attitude_geo.norm(), end.dz_lqr, end.dz_geo);
+  std::printf(
+      "[ lqr_hover ] end of run: |e_att| LQR %.2e deg, geometric %.2e deg; dz %.2e / "
+      "%.2e m\n",
+      end.attitude_lqr.norm(), end.attitude_geo.norm(), end.dz_lqr, end.dz_geo);
 }
 
 TEST(LqrHoverExampleTest, WithoutDisturbanceBothStayAtHover) {
@@ -91,9 +93,10 @@ TEST(LqrHoverExampleTest, WithoutDisturbanceBothStayAtHover) {
     worst_l = std::fmax(worst_l, s.attitude_lqr.norm());
     worst_g = std::fmax(worst_g, s.attitude_geo.norm());
   }
-  std::printf("[ lqr_hover ] no disturbance: largest attitude error LQR %.2e deg, geometric "
-              "%.2e deg\n",
-              worst_l, worst_g);
+  std::printf(
+      "[ lqr_hover ] no disturbance: largest attitude error LQR %.2e deg, geometric "
+      "%.2e deg\n",
+      worst_l, worst_g);
   EXPECT_LT(worst_l, 1e-6);
   EXPECT_LT(worst_g, 1e-6);
   EXPECT_LT(f.result.lqr.settling, lqr_hover::kDt);
