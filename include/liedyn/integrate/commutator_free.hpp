@@ -6,41 +6,17 @@
 // the K1/4 exponential applied first, next to g (the paper's rightmost factor, next to y_0).
 // The vector part is classical RK4. 5 exponentials a step. It is the ExponentialProduct engine
 // (integrate/exponential_product.hpp) with CF4Tableau (integrate/tableaus.hpp).
-// API (DESIGN.md): as LieEuler, CG3, CG4 (integrate/crouch_grossman.hpp).
+// API (DESIGN.md): as LieEuler, CG3, CG4 (CheckedStep, integrate/step_checks.hpp).
 #pragma once
 
-#include <type_traits>
-
-#include "liedyn/core/status.hpp"
 #include "liedyn/integrate/exponential_product.hpp"
-#include "liedyn/integrate/step_input.hpp"
-#include "liedyn/integrate/system.hpp"
 #include "liedyn/integrate/tableaus.hpp"
 
 namespace liedyn {
 
-/// CF4 [CMO03]: 4 stages, order 4, 5 exponentials a step.
+/// CF4 [CMO03]: 4 stages at t + (0, 1/2, 1/2, 1) h, order 4, 5 exponentials a step. `step` (held
+/// input or sampled signal) and its Status: CheckedStep.
 template <typename System>
-class CF4 {
-  static_assert(is_system_v<System>, "CF4<System>: see System in integrate/system.hpp");
-  using Engine = ExponentialProduct<CF4Tableau, System>;
-
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = CF4Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
+class CF4 : public ExponentialProduct<CF4Tableau, System> {};
 
 }  // namespace liedyn

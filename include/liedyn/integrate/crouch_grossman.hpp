@@ -9,89 +9,28 @@
 //   CG4       5 stages, order 4  "CG4a" of [JMO00] Jackiewicz, Marthinsen, Owren,
 //                                  Adv. Comput. Math. 13 (2000) 405-415 (15 exponentials a step)
 // API (DESIGN.md): static Status step(system, y, u, t, h, out) noexcept, u held over the step, and
-// the same with a noexcept input signal u(t) sampled at the stage times; `out` written only on kOk.
+// the same with a noexcept input signal u(t) sampled at the stage times; `out` written only on kOk
+// (CheckedStep, integrate/step_checks.hpp).
 #pragma once
 
-#include <type_traits>
-
-#include "liedyn/core/status.hpp"
 #include "liedyn/integrate/exponential_product.hpp"
-#include "liedyn/integrate/step_input.hpp"
-#include "liedyn/integrate/system.hpp"
 #include "liedyn/integrate/tableaus.hpp"
 
 namespace liedyn {
 
-/// Lie-Euler: g_{n+1} = g_n exp(h K_1), x_{n+1} = x_n + h k_1. Order 1.
+/// Lie-Euler: g_{n+1} = g_n exp(h K_1), x_{n+1} = x_n + h k_1, the stage at t. Order 1, one
+/// exponential a step. `step` (held input or sampled signal) and its Status: CheckedStep.
 template <typename System>
-class LieEuler {
-  static_assert(is_system_v<System>, "LieEuler<System>: see System in integrate/system.hpp");
-  using Engine = ExponentialProduct<LieEulerTableau, System>;
+class LieEuler : public ExponentialProduct<LieEulerTableau, System> {};
 
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = LieEulerTableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
-
-/// CG3 [CG93]: 3 stages, order 3, 3 + 3 exponentials a step.
+/// CG3 [CG93]: 3 stages at t + (0, 3/4, 17/24) h, order 3, 3 + 3 exponentials a step. `step`
+/// (held input or sampled signal) and its Status: CheckedStep.
 template <typename System>
-class CG3 {
-  static_assert(is_system_v<System>, "CG3<System>: see System in integrate/system.hpp");
-  using Engine = ExponentialProduct<CG3Tableau, System>;
+class CG3 : public ExponentialProduct<CG3Tableau, System> {};
 
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = CG3Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
-
-/// CG4 ("CG4a" [JMO00]): 5 stages, order 4, 10 + 5 exponentials a step.
+/// CG4 ("CG4a" [JMO00]): 5 stages at t + c_i h (CG4Tableau), order 4, 10 + 5 exponentials a step.
+/// `step` (held input or sampled signal) and its Status: CheckedStep.
 template <typename System>
-class CG4 {
-  static_assert(is_system_v<System>, "CG4<System>: see System in integrate/system.hpp");
-  using Engine = ExponentialProduct<CG4Tableau, System>;
-
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = CG4Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
+class CG4 : public ExponentialProduct<CG4Tableau, System> {};
 
 }  // namespace liedyn

@@ -15,7 +15,6 @@
 // checks: integrate/step_checks.hpp; input: step_input.hpp.
 #pragma once
 
-#include <cstddef>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -23,8 +22,6 @@
 #include "liedyn/core/status.hpp"
 #include "liedyn/integrate/lie_kernels.hpp"
 #include "liedyn/integrate/step_checks.hpp"
-#include "liedyn/integrate/step_input.hpp"
-#include "liedyn/integrate/system.hpp"
 #include "liedyn/integrate/tableaus.hpp"
 #include "liedyn/integrate/unroll.hpp"
 
@@ -32,52 +29,24 @@ namespace liedyn {
 
 /// A product-of-exponentials method: Tableau provides `static constexpr ExponentialTableau<S, F>
 /// kTable` and `static constexpr int kOrder`. Use it through LieEuler, CG3, CG4 and CF4; it is
-/// public so that a new table (or a deliberately wrong one, in a test) runs the same code.
+/// public so that a new table (or a deliberately wrong one, in a test) runs the same code. Stage i
+/// is evaluated at t + c_i h; `step`, its inputs and its Status values: CheckedStep.
 template <typename Tableau, typename System>
-class ExponentialProduct {
-  static_assert(is_system_v<System>,
-                "ExponentialProduct<Tableau, System>: see System in integrate/system.hpp");
+class ExponentialProduct
+    : public CheckedStep<ExponentialProduct<Tableau, System>, Tableau, System> {
+  using Base = CheckedStep<ExponentialProduct, Tableau, System>;
+  friend Base;
 
  public:
-  using Space = typename System::Space;
-  using Group = typename Space::Group;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  using Real = RealOf<Scalar>;
-  static constexpr int kOrder = Tableau::kOrder;
+  using typename Base::Group, typename Base::Scalar, typename Base::Space, typename Base::State;
+  /// The number of stages (derivative evaluations) of a step.
   static constexpr int kStages = std::decay_t<decltype(Tableau::kTable)>::kStages;
-
-  /// One step of size h from (y, t) with the input u held over the step. Writes `out` only on kOk.
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    Status st = check_step<Space>(y, t, h);
-    if (!ok(st)) return st;
-    st = check_input(s, u);
-    if (!ok(st)) return st;
-    return advance(s, y, integrate_detail::HeldInput<System>{u}, t, h, out);
-  }
-  /// One step with the input signal u(t) sampled at the stage times t + c_i h.
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    const Status st = check_step<Space>(y, t, h);
-    if (!ok(st)) return st;
-    return advance(s, y, integrate_detail::SampledInput<System, Signal>{u}, t, h, out);
-  }
 
  private:
   static constexpr const auto& kTable = Tableau::kTable;
-  static constexpr int kGroupDim = Space::group_dim;
-  static constexpr int kVectorDim = Space::vector_dim;
   using Element = typename Group::Element;
   using GroupTangent = typename Group::Tangent;
-  using Vector = typename Space::Vector;
   using Derivative = typename Space::Tangent;
-
-  static constexpr std::size_t kArraySize = static_cast<std::size_t>(kStages);
-
-  static Scalar coefficient(double c) noexcept { return Scalar(static_cast<Real>(c)); }
 
   static constexpr int first_nonzero_alpha(int i, int f) noexcept {
     for (int j = 0; j < kStages; ++j) {
@@ -99,8 +68,8 @@ class ExponentialProduct {
   }
 
   // g <- g E(alpha_if . K): factor f of stage i (Final: factor f of the result, beta_f).
-  template <int i, int f, bool Final>
-  static void apply_factor(Element& g, const Derivative* k, const Scalar& h) noexcept {
+  template <int i, int f, bool Final, typename Step>
+  static void apply_factor(Element& g, const Derivative* k, const Step& step) noexcept {
     constexpr int first = Final ? first_nonzero_beta(f) : first_nonzero_alpha(i, f);
     if constexpr (first < kStages) {  // an all-zero factor is the identity
       GroupTangent U;
@@ -108,9 +77,9 @@ class ExponentialProduct {
         constexpr int j = decltype(J)::value;
         constexpr double w = Final ? kTable.beta[f][j] : kTable.alpha[i][f][j];
         if constexpr (j == first) {
-          U = (coefficient(w) * h) * k[j].template head<kGroupDim>();
+          U = step.scaled(w) * Space::group_part(k[j]);
         } else if constexpr (!tableau_is_zero(w)) {
-          U += (coefficient(w) * h) * k[j].template head<kGroupDim>();
+          U += step.scaled(w) * Space::group_part(k[j]);
         }
       });
       right_exp<Group>(g, U);
@@ -118,36 +87,34 @@ class ExponentialProduct {
   }
 
   // x + h sum_j a_ij k_x,j (i < kStages) or x + h sum_j b_j k_x,j (i == kStages).
-  template <int i>
-  static Vector combine(const Vector& x, const Derivative* k, const Scalar& h) noexcept {
-    Vector out = x;
+  template <int i, typename Step>
+  static typename Space::Vector combine(const typename Space::Vector& x,
+                                        const Derivative* k,
+                                        const Step& step) noexcept {
+    typename Space::Vector out = x;
     integrate_detail::static_for<(i < kStages ? i : kStages)>([&](auto J) {
       constexpr int j = decltype(J)::value;
       constexpr double w = i < kStages ? kTable.a(i, j) : kTable.b(j);
       if constexpr (!tableau_is_zero(w)) {
-        out += (coefficient(w) * h) * k[j].template tail<kVectorDim>();
+        out += step.scaled(w) * Space::vector_part(k[j]);
       }
     });
     return out;
   }
 
-  template <typename Source>
-  static Status advance(const System& s,
-                        const State& y,
-                        const Source& source,
-                        const Scalar& t,
-                        const Scalar& h,
-                        State& out) noexcept {
-    Derivative k[kArraySize];
-    Element bases[kArraySize];  // G_i of the stages that later stages extend (CF4's G2)
+  // The stages and the result (the header comment); `step`: integrate_detail::StepContext.
+  template <typename Step>
+  static Status advance(const State& y, const Step& step, State& out) noexcept {
+    integrate_detail::StageArray<Derivative, kStages> k;
+    // G_i of the stages that later stages extend (CF4's G2)
+    integrate_detail::StageArray<Element, kStages> bases;
     Status status = Status::kOk;
     integrate_detail::static_for<kStages>([&](auto I) {
       constexpr int i = decltype(I)::value;
       if (!ok(status)) return;
-      const Scalar t_i = t + coefficient(kTable.c[i]) * h;
       if constexpr (kTable.base[i] < 0 && kTable.factors[i] == 0 && first_nonzero_a(i) == kStages) {
         static_assert(!kTable.is_base(i), "a stage equal to g_n is never a base");
-        status = source.derivative(s, y, t_i, k[i]);  // G_i = g_n, X_i = x: no copy
+        status = step.derivative(y, kTable.c[i], k[i]);  // G_i = g_n, X_i = x: no copy
       } else {
         State y_i;
         if constexpr (kTable.base[i] < 0) {
@@ -156,18 +123,18 @@ class ExponentialProduct {
           y_i.g = bases[kTable.base[i]];
         }
         integrate_detail::static_for<kTable.factors[i]>(
-            [&](auto F) { apply_factor<i, decltype(F)::value, false>(y_i.g, k, h); });
-        y_i.x = combine<i>(y.x, k, h);
+            [&](auto F) { apply_factor<i, decltype(F)::value, false>(y_i.g, k, step); });
+        y_i.x = combine<i>(y.x, k, step);
         if constexpr (kTable.is_base(i)) bases[i] = y_i.g;
-        status = source.derivative(s, y_i, t_i, k[i]);
+        status = step.derivative(y_i, kTable.c[i], k[i]);
       }
     });
     if (!ok(status)) return status;
     State result;
     result.g = y.g;
     integrate_detail::static_for<kTable.final_factors>(
-        [&](auto F) { apply_factor<0, decltype(F)::value, true>(result.g, k, h); });
-    result.x = combine<kStages>(y.x, k, h);
+        [&](auto F) { apply_factor<0, decltype(F)::value, true>(result.g, k, step); });
+    result.x = combine<kStages>(y.x, k, step);
     return finish_step<Space>(result, out);
   }
 };

@@ -44,13 +44,13 @@ class FixedStep {
                 "FixedStep<Method, System>: see System in integrate/system.hpp");
 
  public:
-  using Stepper = Method<System>;
-  using Space = typename System::Space;
-  using Group = typename Space::Group;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  using Real = RealOf<Scalar>;
+  using Stepper = Method<System>;          ///< the method stepped, e.g. CG4<System>
+  using Space = typename System::Space;    ///< the state space G x R^n, StateSpace<Group, n>
+  using Group = typename Space::Group;     ///< the Lie group G of the configuration g
+  using State = typename Space::State;     ///< the state (g, x)
+  using Input = typename System::Input;    ///< the input u the System takes
+  using Scalar = typename System::Scalar;  ///< the scalar (float, double or an autodiff scalar)
+  using Real = RealOf<Scalar>;             ///< the real type under Scalar
 
   /// A loop on a copy of `system`; call reset() before stepping.
   explicit FixedStep(const System& system) noexcept
@@ -144,6 +144,7 @@ class FixedStep {
   Scalar dt() const noexcept { return dt_; }
   /// The system stepped (a copy of the constructor's argument; may be modified between steps).
   const System& system() const noexcept { return system_; }
+  /// The system stepped, modifiable (e.g. a parameter changed between steps).
   System& system() noexcept { return system_; }
 
  private:

@@ -15,7 +15,6 @@
 // and the same with a noexcept input signal u(t) sampled at the stage times.
 #pragma once
 
-#include <cstddef>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -23,62 +22,37 @@
 #include "liedyn/core/status.hpp"
 #include "liedyn/integrate/projection.hpp"
 #include "liedyn/integrate/step_checks.hpp"
-#include "liedyn/integrate/step_input.hpp"
-#include "liedyn/integrate/system.hpp"
 #include "liedyn/integrate/tableaus.hpp"
 #include "liedyn/integrate/unroll.hpp"
 
 namespace liedyn {
 
-/// An explicit RK method (Tableau::kButcher) in the embedding, optionally projecting the result.
-/// EntryTolerance (integrate/step_checks.hpp) sets how far off the group an entry state may be:
-/// by default kOnGroup, which RK4 without projection exceeds within a few steps when h |w| is
-/// large (heavy top at h = 0.1: 3.8e-6 after 100 steps; kOnGroup is 9.5e-7 in double), so that
-/// step returns kNotOnManifold: project (RK4Projected, FixedStep::set_projection_every).
+/// An explicit RK method (Tableau::kButcher) in the embedding, optionally projecting the result
+/// (kProject: project_to_group after every step). Stage i is evaluated at t + c_i h; `step`, its
+/// inputs and its Status values: CheckedStep. EntryTolerance (integrate/step_checks.hpp) sets how
+/// far off the group an entry state may be: by default kOnGroup, which RK4 without projection
+/// exceeds within a few steps when h |w| is large (heavy top at h = 0.1: 3.8e-6 after 100 steps;
+/// kOnGroup is 9.5e-7 in double), so that step returns kNotOnManifold: project (RK4Projected,
+/// FixedStep::set_projection_every).
 template <typename Tableau,
           typename System,
           bool kProject,
           typename EntryTolerance = OnGroupTolerance>
-class EmbeddedRungeKutta {
-  static_assert(is_system_v<System>,
-                "EmbeddedRungeKutta<Tableau, System>: see System in integrate/system.hpp");
+class EmbeddedRungeKutta
+    : public CheckedStep<EmbeddedRungeKutta<Tableau, System, kProject, EntryTolerance>,
+                         Tableau,
+                         System,
+                         EntryTolerance> {
+  using Base = CheckedStep<EmbeddedRungeKutta, Tableau, System, EntryTolerance>;
+  friend Base;
 
  public:
-  using Space = typename System::Space;
-  using Group = typename Space::Group;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  using Real = RealOf<Scalar>;
-  static constexpr int kOrder = Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    Status st = check_step<Space, EntryTolerance>(y, t, h);
-    if (!ok(st)) return st;
-    st = check_input(s, u);
-    if (!ok(st)) return st;
-    return advance(s, y, integrate_detail::HeldInput<System>{u}, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    const Status st = check_step<Space, EntryTolerance>(y, t, h);
-    if (!ok(st)) return st;
-    return advance(s, y, integrate_detail::SampledInput<System, Signal>{u}, t, h, out);
-  }
+  using typename Base::Group, typename Base::Scalar, typename Base::Space, typename Base::State;
 
  private:
   static constexpr const auto& kTab = Tableau::kButcher;
   static constexpr int kStages = std::decay_t<decltype(kTab)>::kStages;
-  static constexpr int kGroupDim = Space::group_dim;
-  static constexpr int kVectorDim = Space::vector_dim;
   using Element = typename Group::Element;
-  using Derivative = typename Space::Tangent;
-
-  static constexpr std::size_t kArraySize = static_cast<std::size_t>(kStages);
-
-  static Scalar coefficient(double c) noexcept { return Scalar(static_cast<Real>(c)); }
 
   static constexpr double weight(int i, int j) noexcept {  // row i of a; b for i == kStages
     return i < kStages ? kTab.a[i][j] : kTab.b[j];
@@ -92,11 +66,11 @@ class EmbeddedRungeKutta {
 
   // y + h sum_j w_ij (v_j, k_x,j): the point of stage i (i == kStages: the result); the first
   // nonzero term starts from y, so no copy of y is made.
-  template <int i>
+  template <int i, typename Step>
   static State combine(const State& y,
                        const Element* v,
-                       const Derivative* k,
-                       const Scalar& h) noexcept {
+                       const typename Space::Tangent* k,
+                       const Step& step) noexcept {
     constexpr int first = first_nonzero(i);
     static_assert(first < kStages, "an explicit RK stage after the first uses earlier stages");
     State out;
@@ -104,40 +78,36 @@ class EmbeddedRungeKutta {
       constexpr int j = decltype(J)::value;
       constexpr double w = weight(i, j);
       if constexpr (j == first) {
-        const Scalar hw = coefficient(w) * h;
+        const Scalar hw = step.scaled(w);
         out.g = Group::embedded_add(y.g, v[j], hw);
-        out.x = y.x + hw * k[j].template tail<kVectorDim>();
+        out.x = y.x + hw * Space::vector_part(k[j]);
       } else if constexpr (!tableau_is_zero(w)) {
-        const Scalar hw = coefficient(w) * h;
+        const Scalar hw = step.scaled(w);
         out.g = Group::embedded_add(out.g, v[j], hw);
-        out.x += hw * k[j].template tail<kVectorDim>();
+        out.x += hw * Space::vector_part(k[j]);
       }
     });
     return out;
   }
 
-  template <typename Source>
-  static Status advance(const System& s,
-                        const State& y,
-                        const Source& source,
-                        const Scalar& t,
-                        const Scalar& h,
-                        State& out) noexcept {
-    Derivative k[kArraySize];
-    Element v[kArraySize];  // embedded velocities G_i hat(K_i)
-    Status status = source.derivative(s, y, t + coefficient(kTab.c[0]) * h, k[0]);
+  // The stages and the result (the header comment); `step`: integrate_detail::StepContext.
+  template <typename Step>
+  static Status advance(const State& y, const Step& step, State& out) noexcept {
+    integrate_detail::StageArray<typename Space::Tangent, kStages> k;
+    integrate_detail::StageArray<Element, kStages> v;  // embedded velocities G_i hat(K_i)
+    Status status = step.derivative(y, kTab.c[0], k[0]);
     if (!ok(status)) return status;  // k[0] unwritten
-    v[0] = Group::embedded_velocity(y.g, k[0].template head<kGroupDim>());
+    v[0] = Group::embedded_velocity(y.g, Space::group_part(k[0]));
     integrate_detail::static_for<kStages - 1>([&](auto I) {
       constexpr int i = decltype(I)::value + 1;
       if (!ok(status)) return;
-      const State y_i = combine<i>(y, v, k, h);
-      status = source.derivative(s, y_i, t + coefficient(kTab.c[i]) * h, k[i]);
+      const State y_i = combine<i>(y, v, k, step);
+      status = step.derivative(y_i, kTab.c[i], k[i]);
       if (!ok(status)) return;  // k[i] unwritten
-      v[i] = Group::embedded_velocity(y_i.g, k[i].template head<kGroupDim>());
+      v[i] = Group::embedded_velocity(y_i.g, Space::group_part(k[i]));
     });
     if (!ok(status)) return status;
-    State result = combine<kStages>(y, v, k, h);
+    State result = combine<kStages>(y, v, k, step);
     if constexpr (kProject) {
       if (!state_is_finite<Space>(result)) return Status::kDiverged;
       result.g = project_to_group<Group>(result.g);
@@ -147,51 +117,15 @@ class EmbeddedRungeKutta {
 };
 
 /// Classical RK4 in the embedding, no projection (the result drifts off the group by O(h^4) t).
+/// Stages at t + (0, 1/2, 1/2, 1) h. `step` (held input or sampled signal) and its Status:
+/// CheckedStep; kNotOnManifold once the drift exceeds Tolerance<Scalar>::kOnGroup.
 template <typename System>
-class RK4 {
-  static_assert(is_system_v<System>, "RK4<System>: see System in integrate/system.hpp");
-  using Engine = EmbeddedRungeKutta<RK4Tableau, System, false>;
-
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = RK4Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
+class RK4 : public EmbeddedRungeKutta<RK4Tableau, System, false> {};
 
 /// Classical RK4 in the embedding with the result projected onto the group after every step.
+/// Stages at t + (0, 1/2, 1/2, 1) h. `step` (held input or sampled signal) and its Status:
+/// CheckedStep.
 template <typename System>
-class RK4Projected {
-  static_assert(is_system_v<System>, "RK4Projected<System>: see System in integrate/system.hpp");
-  using Engine = EmbeddedRungeKutta<RK4Tableau, System, true>;
-
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = RK4Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
+class RK4Projected : public EmbeddedRungeKutta<RK4Tableau, System, true> {};
 
 }  // namespace liedyn

@@ -12,7 +12,6 @@
 // (DESIGN.md): as RK4 (integrate/rk4.hpp).
 #pragma once
 
-#include <cstddef>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -20,54 +19,25 @@
 #include "liedyn/core/status.hpp"
 #include "liedyn/integrate/lie_kernels.hpp"
 #include "liedyn/integrate/step_checks.hpp"
-#include "liedyn/integrate/step_input.hpp"
-#include "liedyn/integrate/system.hpp"
 #include "liedyn/integrate/tableaus.hpp"
 #include "liedyn/integrate/unroll.hpp"
 
 namespace liedyn {
-/// The RKMK method of an explicit RK tableau (Tableau::kButcher), body form.
+/// The RKMK method of an explicit RK tableau (Tableau::kButcher), body form, with the exact
+/// Jr^-1. Stage i is evaluated at t + c_i h; `step`, its inputs and its Status values:
+/// CheckedStep.
 template <typename Tableau, typename System>
-class MuntheKaas {
-  static_assert(is_system_v<System>,
-                "MuntheKaas<Tableau, System>: see System in integrate/system.hpp");
-
- public:
-  using Space = typename System::Space;
-  using Group = typename Space::Group;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  using Real = RealOf<Scalar>;
-  static constexpr int kOrder = Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    Status st = check_step<Space>(y, t, h);
-    if (!ok(st)) return st;
-    st = check_input(s, u);
-    if (!ok(st)) return st;
-    return advance(s, y, integrate_detail::HeldInput<System>{u}, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    const Status st = check_step<Space>(y, t, h);
-    if (!ok(st)) return st;
-    return advance(s, y, integrate_detail::SampledInput<System, Signal>{u}, t, h, out);
-  }
-
- private:
+class MuntheKaas : public CheckedStep<MuntheKaas<Tableau, System>, Tableau, System> {
   static constexpr const auto& kTab = Tableau::kButcher;
   static constexpr int kStages = std::decay_t<decltype(kTab)>::kStages;
-  static constexpr int kGroupDim = Space::group_dim;
-  static constexpr int kVectorDim = Space::vector_dim;
+  using Base = CheckedStep<MuntheKaas, Tableau, System>;
+  friend Base;
+
+ public:
+  using typename Base::Group, typename Base::Scalar, typename Base::Space, typename Base::State;
+
+ private:
   using GroupTangent = typename Group::Tangent;
-  using Derivative = typename Space::Tangent;
-
-  static constexpr std::size_t kArraySize = static_cast<std::size_t>(kStages);
-
-  static Scalar coefficient(double c) noexcept { return Scalar(static_cast<Real>(c)); }
 
   static constexpr bool row_is_zero(int i) noexcept {
     for (int j = 0; j < i; ++j) {
@@ -76,24 +46,19 @@ class MuntheKaas {
     return true;
   }
 
-  template <typename Source>
-  static Status advance(const System& s,
-                        const State& y,
-                        const Source& source,
-                        const Scalar& t,
-                        const Scalar& h,
-                        State& out) noexcept {
-    Derivative k[kArraySize];
-    GroupTangent v[kArraySize];  // v_i = Jr(u_i)^-1 K_i
+  // The stages and the result (the header comment); `step`: integrate_detail::StepContext.
+  template <typename Step>
+  static Status advance(const State& y, const Step& step, State& out) noexcept {
+    integrate_detail::StageArray<typename Space::Tangent, kStages> k;
+    integrate_detail::StageArray<GroupTangent, kStages> v;  // v_i = Jr(u_i)^-1 K_i
     Status status = Status::kOk;
     integrate_detail::static_for<kStages>([&](auto I) {
       constexpr int i = decltype(I)::value;
       if (!ok(status)) return;
-      const Scalar t_i = t + coefficient(kTab.c[i]) * h;
       if constexpr (row_is_zero(i)) {  // u_i = 0: G_i = g_n, X_i = x, v_i = K_i
-        status = source.derivative(s, y, t_i, k[i]);
+        status = step.derivative(y, kTab.c[i], k[i]);
         if (!ok(status)) return;  // k[i] unwritten
-        v[i] = k[i].template head<kGroupDim>();
+        v[i] = Space::group_part(k[i]);
       } else {
         GroupTangent u_i = GroupTangent::Zero();
         State y_i{y.g, y.x};
@@ -101,16 +66,16 @@ class MuntheKaas {
           constexpr int j = decltype(J)::value;
           constexpr double w = kTab.a[i][j];
           if constexpr (!tableau_is_zero(w)) {
-            const Scalar hw = coefficient(w) * h;
+            const Scalar hw = step.scaled(w);
             u_i += hw * v[j];
-            y_i.x += hw * k[j].template tail<kVectorDim>();
+            y_i.x += hw * Space::vector_part(k[j]);
           }
         });
         const KernelAngle<Group> angle(u_i);  // shared by exp(u_i) and Jr(u_i)^-1
         right_exp<Group>(y_i.g, u_i, angle);
-        status = source.derivative(s, y_i, t_i, k[i]);
+        status = step.derivative(y_i, kTab.c[i], k[i]);
         if (!ok(status)) return;  // k[i] unwritten
-        v[i] = apply_right_jacobian_inverse<Group>(u_i, k[i].template head<kGroupDim>(), angle);
+        v[i] = apply_right_jacobian_inverse<Group>(u_i, Space::group_part(k[i]), angle);
       }
     });
     if (!ok(status)) return status;
@@ -120,9 +85,9 @@ class MuntheKaas {
       constexpr int j = decltype(J)::value;
       constexpr double w = kTab.b[j];
       if constexpr (!tableau_is_zero(w)) {
-        const Scalar hw = coefficient(w) * h;
+        const Scalar hw = step.scaled(w);
         u += hw * v[j];
-        result.x += hw * k[j].template tail<kVectorDim>();
+        result.x += hw * Space::vector_part(k[j]);
       }
     });
     right_exp<Group>(result.g, u);
@@ -130,28 +95,10 @@ class MuntheKaas {
   }
 };
 
-/// RKMK4: RKMK on classical RK4 with the exact Jr^-1. Order 4.
+/// RKMK4: RKMK on classical RK4 with the exact Jr^-1. Order 4, stages at t + (0, 1/2, 1/2, 1) h,
+/// 4 exponentials and 3 Jr^-1 a step. `step` (held input or sampled signal) and its Status:
+/// CheckedStep.
 template <typename System>
-class RKMK4 {
-  static_assert(is_system_v<System>, "RKMK4<System>: see System in integrate/system.hpp");
-  using Engine = MuntheKaas<RK4Tableau, System>;
-
- public:
-  using Space = typename System::Space;
-  using State = typename Space::State;
-  using Input = typename System::Input;
-  using Scalar = typename System::Scalar;
-  static constexpr int kOrder = RK4Tableau::kOrder;
-
-  static Status step(
-      const System& s, const State& y, const Input& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-  template <typename Signal, std::enable_if_t<is_input_signal_v<Signal, System>, int> = 0>
-  static Status step(
-      const System& s, const State& y, const Signal& u, Scalar t, Scalar h, State& out) noexcept {
-    return Engine::step(s, y, u, t, h, out);
-  }
-};
+class RKMK4 : public MuntheKaas<RK4Tableau, System> {};
 
 }  // namespace liedyn

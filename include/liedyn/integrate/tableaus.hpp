@@ -33,27 +33,27 @@ constexpr bool tableau_is_zero(double x) noexcept { return !(x < 0.0) && !(x > 0
 /// An explicit Runge-Kutta method with S stages: a strictly lower triangular.
 template <int S>
 struct ButcherTableau {
-  static constexpr int kStages = S;
-  static constexpr std::size_t kN = static_cast<std::size_t>(S);  // array bound
-  double a[kN][kN];
-  double b[kN];
-  double c[kN];
+  static constexpr int kStages = S;                               ///< s, the number of stages
+  static constexpr std::size_t kN = static_cast<std::size_t>(S);  ///< S as an array bound
+  double a[kN][kN];  ///< a[i][j], j < i: weight of stage j's derivative in stage i's point
+  double b[kN];      ///< b[j]: weight of stage j's derivative in the result
+  double c[kN];      ///< c[i]: stage i is evaluated at t + c_i h (c_i = sum_j a_ij)
 };
 
 /// A method composing exponentials of linear combinations of the stage velocities, with S stages
 /// and at most F exponentials per stage or final product (layout: header comment).
 template <int S, int F>
 struct ExponentialTableau {
-  static constexpr int kStages = S;
-  static constexpr int kMaxFactors = F;
-  static constexpr std::size_t kN = static_cast<std::size_t>(S);  // array bounds
-  static constexpr std::size_t kF = static_cast<std::size_t>(F);
-  double c[kN];              // stage i is evaluated at t + c_i h
-  int base[kN];              // index of the stage whose G this stage extends; -1: g_n. base[i] < i
-  int factors[kN];           // number of exponentials stage i applies on top of its base (<= F)
-  double alpha[kN][kF][kN];  // factor f of stage i is E(sum_j alpha[i][f][j] K_j), j < i
-  int final_factors;         // number of exponentials of the final product (<= F)
-  double beta[kF][kN];       // factor f of g_{n+1} is E(sum_j beta[f][j] K_j)
+  static constexpr int kStages = S;      ///< s, the number of stages
+  static constexpr int kMaxFactors = F;  ///< the most exponentials of one stage or of the result
+  static constexpr std::size_t kN = static_cast<std::size_t>(S);  ///< S as an array bound
+  static constexpr std::size_t kF = static_cast<std::size_t>(F);  ///< F as an array bound
+  double c[kN];     ///< c[i]: stage i is evaluated at t + c_i h
+  int base[kN];     ///< index of the stage whose G this stage extends; -1: g_n. base[i] < i
+  int factors[kN];  ///< number of exponentials stage i applies on top of its base (<= F)
+  double alpha[kN][kF][kN];  ///< factor f of stage i is E(sum_j alpha[i][f][j] K_j), j < i
+  int final_factors;         ///< number of exponentials of the final product (<= F)
+  double beta[kF][kN];       ///< factor f of g_{n+1} is E(sum_j beta[f][j] K_j)
 
   /// a_ij of the underlying RK method (the vector part).
   constexpr double a(int i, int j) const noexcept {
@@ -97,7 +97,8 @@ constexpr ExponentialTableau<S, S> crouch_grossman(const ButcherTableau<S>& rk) 
 /// Classical RK4 [Kutta01]: a = [[], [1/2], [0, 1/2], [0, 0, 1]], b = (1/6, 1/3, 1/3, 1/6).
 /// Used by RK4 (embedding) and RKMK4; also the RK method underlying CF4 (INTEGRATORS.md §2.4).
 struct RK4Tableau {
-  static constexpr int kOrder = 4;
+  static constexpr int kOrder = 4;  ///< the order of the method
+  /// a, b and c = (0, 1/2, 1/2, 1).
   static constexpr ButcherTableau<4> kButcher{
       {{0.0, 0.0, 0.0, 0.0}, {0.5, 0.0, 0.0, 0.0}, {0.0, 0.5, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}},
       {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0},
@@ -106,19 +107,23 @@ struct RK4Tableau {
 
 /// Lie-Euler: g_{n+1} = g_n E(K_1), x_{n+1} = x_n + h k_1 (INTEGRATORS.md §2.1). Order 1.
 struct LieEulerTableau {
-  static constexpr int kOrder = 1;
+  static constexpr int kOrder = 1;  ///< the order of the method
+  /// Explicit Euler: a = [[0]], b = (1), c = (0).
   static constexpr ButcherTableau<1> kButcher{{{0.0}}, {1.0}, {0.0}};
+  /// The Crouch-Grossman table of kButcher: one exponential, g_{n+1} = g_n E(K_1).
   static constexpr ExponentialTableau<1, 1> kTable = crouch_grossman(kButcher);
 };
 
 /// CG3, the 3-stage order-3 method of [CG93], exact rationals (INTEGRATORS.md §2.2):
 /// c = (0, 3/4, 17/24), a21 = 3/4, a31 = 119/216, a32 = 17/108, b = (13/51, -2/3, 24/17).
 struct CG3Tableau {
-  static constexpr int kOrder = 3;
+  static constexpr int kOrder = 3;  ///< the order of the method
+  /// a, b and c of [CG93] (the values above).
   static constexpr ButcherTableau<3> kButcher{
       {{0.0, 0.0, 0.0}, {3.0 / 4.0, 0.0, 0.0}, {119.0 / 216.0, 17.0 / 108.0, 0.0}},
       {13.0 / 51.0, -2.0 / 3.0, 24.0 / 17.0},
       {0.0, 3.0 / 4.0, 17.0 / 24.0}};
+  /// The Crouch-Grossman table of kButcher: 3 stage exponentials and 3 in the result.
   static constexpr ExponentialTableau<3, 3> kTable = crouch_grossman(kButcher);
 };
 
@@ -126,7 +131,8 @@ struct CG3Tableau {
 /// code citing [JMO00]: SciML OrdinaryDiffEq.jl and ManifoldDiffEq.jl `CG4a`), with
 /// a54 = -1.1092979392113465 (ERRATA, issue 4: the copies with ...3565 break the row sum by 1e-14).
 struct CG4Tableau {
-  static constexpr int kOrder = 4;
+  static constexpr int kOrder = 4;  ///< the order of the method
+  /// a, b and c of CG4a [JMO00], 16 digits (INTEGRATORS.md §2.3).
   static constexpr ButcherTableau<5> kButcher{
       {{0.0, 0.0, 0.0, 0.0, 0.0},
        {0.8177227988124852, 0.0, 0.0, 0.0, 0.0},
@@ -136,6 +142,7 @@ struct CG4Tableau {
       {0.1370831520630755, -0.0183698531564020, 0.7397813985370780, -0.1907142565505889,
        0.3322195591068374},
       {0.0, 0.8177227988124852, 0.3859740639032449, 0.3242290522866937, 0.8768903263420429}};
+  /// The Crouch-Grossman table of kButcher: 10 stage exponentials and 5 in the result.
   static constexpr ExponentialTableau<5, 5> kTable = crouch_grossman(kButcher);
 };
 
@@ -176,7 +183,8 @@ constexpr ExponentialTableau<4, 2> cf4() noexcept {
 ///   g1 = g E(K1/4 + K2/6 + K3/6 - K4/12) E(-K1/12 + K2/6 + K3/6 + K4/4)   (K1/4 applied first).
 /// The underlying RK method is classical RK4.
 struct CF4Tableau {
-  static constexpr int kOrder = 4;
+  static constexpr int kOrder = 4;  ///< the order of the method
+  /// The table above: 3 stage exponentials (G2, G3, G4) and 2 in the result.
   static constexpr ExponentialTableau<4, 2> kTable = tableau_detail::cf4();
 };
 
