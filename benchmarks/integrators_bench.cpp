@@ -97,47 +97,67 @@ constexpr S step_size() {
   return S(0.002);
 }
 
+// ---- the timed loop, shared by every case ------------------------------------------------------
+
+// Steps x in place with step(x) (false: failed) and restarts from x0 every kResetEvery steps.
+template <typename X, typename Step>
+void time_steps(benchmark::State& state, const X& x0, const Step& step) {
+  X x = x0;
+  int n = 0;
+  for (auto _ : state) {
+    if (!step(x)) {
+      state.SkipWithError("step failed");
+      break;
+    }
+    benchmark::DoNotOptimize(x);
+    if (++n == kResetEvery) {
+      n = 0;
+      x = x0;
+    }
+  }
+}
+
+// One liedyn step of Method in place (out aliases y), the input held, at t = 0.
+template <template <typename> class Method, typename System>
+void time_liedyn(benchmark::State& state,
+                 const System& system,
+                 const typename System::State& y0,
+                 const typename System::Input& u) {
+  const typename System::Scalar h = step_size<typename System::Scalar>();
+  time_steps(state, y0, [&](typename System::State& y) {
+    return ok(Method<System>::step(system, y, u, typename System::Scalar(0), h, y));
+  });
+}
+
 // ---- liedyn -------------------------------------------------------------------------------------
+
+template <typename S>
+Vec6<S> wrench() {
+  Vec6<S> u;
+  u << torque<S>(), force<S>();
+  return u;
+}
+template <typename System>
+typename System::State rigid_body_state0() {  // SE3 or SO3 x R^3: g = (R, p), x = (w, v) body
+  using S = typename System::Scalar;
+  Vec6<S> xi0;
+  xi0 << rate0<S>(), velocity0<S>();
+  return typename System::State{{attitude0<S>(), Vec3<S>(S(1), S(2), S(-3))}, xi0};
+}
 
 template <template <typename> class Method, typename S>
 void BM_So3FreeBody(benchmark::State& state) {
   const auto system = make_free_body<S>();
   using System = std::decay_t<decltype(system)>;
-  const typename System::State y0{attitude0<S>(), rate0<S>()};
-  typename System::State y = y0;
-  const Vec3<S> u = torque<S>();
-  const S h = step_size<S>();
-  int n = 0;
-  for (auto _ : state) {
-    if (!ok(Method<System>::step(system, y, u, S(0), h, y))) state.SkipWithError("step failed");
-    benchmark::DoNotOptimize(y);
-    if (++n == kResetEvery) {
-      n = 0;
-      y = y0;
-    }
-  }
+  time_liedyn<Method>(state, system, typename System::State{attitude0<S>(), rate0<S>()},
+                      torque<S>());
 }
 
 template <template <typename> class Method, typename S>
 void BM_Se3RigidBody(benchmark::State& state) {
   const auto system = make_rigid_body<S>();
   using System = std::decay_t<decltype(system)>;
-  Vec6<S> xi0;
-  xi0 << rate0<S>(), velocity0<S>();
-  const typename System::State y0{{attitude0<S>(), Vec3<S>(S(1), S(2), S(-3))}, xi0};
-  typename System::State y = y0;
-  Vec6<S> u;
-  u << torque<S>(), force<S>();
-  const S h = step_size<S>();
-  int n = 0;
-  for (auto _ : state) {
-    if (!ok(Method<System>::step(system, y, u, S(0), h, y))) state.SkipWithError("step failed");
-    benchmark::DoNotOptimize(y);
-    if (++n == kResetEvery) {
-      n = 0;
-      y = y0;
-    }
-  }
+  time_liedyn<Method>(state, system, rigid_body_state0<System>(), wrench<S>());
 }
 
 // ---- prototype: the SE3 body advanced on SO(3) x R^3
@@ -205,22 +225,7 @@ template <template <typename> class Method, typename S>
 void BM_Se3RigidBodyOnSO3xR3(benchmark::State& state) {
   const OnSO3xR3<std::decay_t<decltype(make_rigid_body<S>())>> system(make_rigid_body<S>());
   using System = std::decay_t<decltype(system)>;
-  Vec6<S> xi0;
-  xi0 << rate0<S>(), velocity0<S>();
-  const typename System::State y0{{attitude0<S>(), Vec3<S>(S(1), S(2), S(-3))}, xi0};
-  typename System::State y = y0;
-  Vec6<S> u;
-  u << torque<S>(), force<S>();
-  const S h = step_size<S>();
-  int n = 0;
-  for (auto _ : state) {
-    if (!ok(Method<System>::step(system, y, u, S(0), h, y))) state.SkipWithError("step failed");
-    benchmark::DoNotOptimize(y);
-    if (++n == kResetEvery) {
-      n = 0;
-      y = y0;
-    }
-  }
+  time_liedyn<Method>(state, system, rigid_body_state0<System>(), wrench<S>());
 }
 
 // ---- the baseline: quaternion + body rates, RK4 on the vector, renormalise
@@ -232,6 +237,17 @@ Eigen::Matrix<S, 4, 1> quaternion_rate(const Eigen::Matrix<S, 4, 1>& q, const Ve
   const Eigen::Quaternion<S> dq =
       Eigen::Quaternion<S>(q(3), q(0), q(1), q(2)) * Eigen::Quaternion<S>(S(0), w(0), w(1), w(2));
   return S(0.5) * dq.coeffs();
+}
+
+// Classical RK4 on the vector, x' = body.f(x), then the quaternion at x(Q..Q+3) renormalised.
+template <int Q, typename Body, typename X, typename S>
+void rk4_renormalised(const Body& body, X& x, S h) {
+  const X k1 = body.f(x);
+  const X k2 = body.f(x + (h / S(2)) * k1);
+  const X k3 = body.f(x + (h / S(2)) * k2);
+  const X k4 = body.f(x + h * k3);
+  x += (h / S(6)) * (k1 + S(2) * k2 + S(2) * k3 + k4);
+  x.template segment<4>(Q).normalize();
 }
 
 template <typename S>
@@ -246,14 +262,7 @@ struct HandWrittenFreeBody {  // x = (q xyzw, w)
     dx.template tail<3>() = J_inv * (tau - w.cross(J * w));
     return dx;
   }
-  void step(X& x, S h) const {
-    const X k1 = f(x);
-    const X k2 = f(x + (h / S(2)) * k1);
-    const X k3 = f(x + (h / S(2)) * k2);
-    const X k4 = f(x + h * k3);
-    x += (h / S(6)) * (k1 + S(2) * k2 + S(2) * k3 + k4);
-    x.template head<4>().normalize();
-  }
+  void step(X& x, S h) const { rk4_renormalised<0>(*this, x, h); }
 };
 
 template <typename S>
@@ -273,19 +282,21 @@ struct HandWrittenRigidBody {  // x = (p, q xyzw, v world, w body), Flightmare's
     dx.template segment<3>(10) = J_inv * (tau - w.cross(J * w));
     return dx;
   }
-  void step(X& x, S h) const {
-    const X k1 = f(x);
-    const X k2 = f(x + (h / S(2)) * k1);
-    const X k3 = f(x + (h / S(2)) * k2);
-    const X k4 = f(x + h * k3);
-    x += (h / S(6)) * (k1 + S(2) * k2 + S(2) * k3 + k4);
-    x.template segment<4>(3).normalize();
-  }
+  void step(X& x, S h) const { rk4_renormalised<3>(*this, x, h); }
 };
 
 template <typename S>
 Eigen::Matrix<S, 4, 1> quaternion0() {
   return Eigen::Quaternion<S>(attitude0<S>()).coeffs();
+}
+
+// One hand-written RK4 step of Body in place.
+template <typename Body>
+void time_baseline(benchmark::State& state, const Body& body, const typename Body::X& x0) {
+  time_steps(state, x0, [&](typename Body::X& x) {
+    body.step(x, step_size<typename Body::X::Scalar>());
+    return true;
+  });
 }
 
 template <typename S>
@@ -296,16 +307,7 @@ void BM_So3FreeBodyBaseline(benchmark::State& state) {
   body.tau = torque<S>();
   typename HandWrittenFreeBody<S>::X x0;
   x0 << quaternion0<S>(), rate0<S>();
-  auto x = x0;
-  int n = 0;
-  for (auto _ : state) {
-    body.step(x, step_size<S>());
-    benchmark::DoNotOptimize(x);
-    if (++n == kResetEvery) {
-      n = 0;
-      x = x0;
-    }
-  }
+  time_baseline(state, body, x0);
 }
 
 template <typename S>
@@ -319,16 +321,7 @@ void BM_Se3RigidBodyBaseline(benchmark::State& state) {
   body.f_body = force<S>();
   typename HandWrittenRigidBody<S>::X x0;
   x0 << Vec3<S>(S(1), S(2), S(-3)), quaternion0<S>(), attitude0<S>() * velocity0<S>(), rate0<S>();
-  auto x = x0;
-  int n = 0;
-  for (auto _ : state) {
-    body.step(x, step_size<S>());
-    benchmark::DoNotOptimize(x);
-    if (++n == kResetEvery) {
-      n = 0;
-      x = x0;
-    }
-  }
+  time_baseline(state, body, x0);
 }
 
 #define LIEDYN_BENCH_METHODS(BM, S)                \
