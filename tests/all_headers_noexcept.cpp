@@ -3,12 +3,7 @@
 // Explicit instantiations compile every member of every class template for float and double;
 // add the templates of each new header below. main() runs a small computation, so a heap
 // allocation on its path aborts the ctest run through Eigen's EIGEN_NO_MALLOC assert.
-#if __has_include("liedyn/liedyn.hpp")
 #include "liedyn/liedyn.hpp"
-#else  // the umbrella header does not exist yet: compile what does
-#include "liedyn/lie/se3.hpp"
-#include "liedyn/lie/so3.hpp"
-#endif
 
 #ifndef EIGEN_NO_MALLOC
 #error "build all_headers_noexcept with -DEIGEN_NO_MALLOC"
@@ -20,11 +15,73 @@
 #error "build all_headers_noexcept with -fno-rtti"
 #endif
 
-// --- explicit instantiations (one block per header) ---------------------------------------------
-template struct liedyn::SO3<float>;
-template struct liedyn::SO3<double>;
-template struct liedyn::SE3<float>;
-template struct liedyn::SE3<double>;
+// --- explicit instantiations: every class template of every layer, for float and double -------
+// (tests/embedded/all_headers_arm.cpp does the same for float on the Cortex-M7 target.)
+namespace liedyn {
+namespace noexcept_check {
+template <typename S>
+using RigidBody = EulerPoincare<SE3<S>, Inertia<SE3<S>>,
+                                PotentialSum<SE3<S>, UniformGravity<SE3<S>>, Buoyancy<SE3<S>>>,
+                                InputMatrix<SE3<S>, 6>>;
+template <typename S>
+using HeavyTop = EulerPoincare<SO3<S>, Inertia<SO3<S>>, UniformGravity<SO3<S>>, NoForces<SO3<S>>>;
+}  // namespace noexcept_check
+}  // namespace liedyn
+
+#define LIEDYN_INSTANTIATE_ALL(S)                                                              \
+  /* lie/ */                                                                                   \
+  template struct liedyn::SO3<S>;                                                              \
+  template struct liedyn::SE3<S>;                                                              \
+  template struct liedyn::StateSpace<liedyn::SO3<S>, 3>;                                       \
+  template struct liedyn::StateSpace<liedyn::SE3<S>, 6>;                                       \
+  template struct liedyn::StateSpace<liedyn::SE3<S>, 10>;                                      \
+  /* mechanics/ */                                                                             \
+  template class liedyn::Inertia<liedyn::SO3<S>>;                                              \
+  template class liedyn::Inertia<liedyn::SE3<S>>;                                              \
+  template class liedyn::ConstantForcePotential<liedyn::SE3<S>>;                               \
+  template class liedyn::ConstantForcePotential<liedyn::SO3<S>>;                               \
+  template class liedyn::UniformGravity<liedyn::SE3<S>>;                                       \
+  template class liedyn::UniformGravity<liedyn::SO3<S>>;                                       \
+  template class liedyn::Buoyancy<liedyn::SE3<S>>;                                             \
+  template struct liedyn::NoPotential<liedyn::SE3<S>>;                                         \
+  template struct liedyn::NoForces<liedyn::SE3<S>>;                                            \
+  template class liedyn::InputMatrix<liedyn::SE3<S>, 6>;                                       \
+  template class liedyn::EulerPoincare<                                                        \
+      liedyn::SE3<S>, liedyn::Inertia<liedyn::SE3<S>>,                                         \
+      liedyn::PotentialSum<liedyn::SE3<S>, liedyn::UniformGravity<liedyn::SE3<S>>,             \
+                           liedyn::Buoyancy<liedyn::SE3<S>>>,                                  \
+      liedyn::InputMatrix<liedyn::SE3<S>, 6>>;                                                 \
+  template class liedyn::EulerPoincare<liedyn::SO3<S>, liedyn::Inertia<liedyn::SO3<S>>,        \
+                                       liedyn::UniformGravity<liedyn::SO3<S>>,                 \
+                                       liedyn::NoForces<liedyn::SO3<S>>>;                      \
+  /* integrate/ */                                                                             \
+  template class liedyn::RK4<liedyn::noexcept_check::RigidBody<S>>;                            \
+  template class liedyn::RK4Projected<liedyn::noexcept_check::RigidBody<S>>;                   \
+  template class liedyn::LieEuler<liedyn::noexcept_check::RigidBody<S>>;                       \
+  template class liedyn::CG3<liedyn::noexcept_check::RigidBody<S>>;                            \
+  template class liedyn::CG4<liedyn::noexcept_check::RigidBody<S>>;                            \
+  template class liedyn::CF4<liedyn::noexcept_check::RigidBody<S>>;                            \
+  template class liedyn::RKMK4<liedyn::noexcept_check::RigidBody<S>>;                          \
+  template class liedyn::FixedStep<liedyn::CG4, liedyn::noexcept_check::RigidBody<S>>;         \
+  template class liedyn::FixedStep<liedyn::RK4, liedyn::noexcept_check::HeavyTop<S>>;          \
+  template class liedyn::RKMK4<liedyn::noexcept_check::HeavyTop<S>>;                           \
+  /* models/, control/ */                                                                      \
+  template class liedyn::Quadrotor<S>;                                                         \
+  template class liedyn::Quadrotor<S, liedyn::Actuation::kRotorThrust>;                        \
+  template class liedyn::Mixer<S, 4>;                                                          \
+  template class liedyn::Airship<S>;                                                           \
+  template struct liedyn::FigureEight<S>;                                                      \
+  template class liedyn::CG4<liedyn::Quadrotor<S>>;                                            \
+  template class liedyn::RK4<liedyn::Quadrotor<S>>;                                            \
+  template class liedyn::CG4<liedyn::Airship<S>>;                                              \
+  template liedyn::Status liedyn::geometric_control<S>(                                        \
+      const liedyn::SE3<S>::Element&, const liedyn::SE3<S>::Tangent&,                          \
+      const liedyn::TrajectoryPoint<S>&, const liedyn::GeometricGains<S>&,                     \
+      const liedyn::GeometricControllerParams<S>&, liedyn::GeometricControlOutput<S>&) noexcept;
+
+LIEDYN_INSTANTIATE_ALL(float)
+LIEDYN_INSTANTIATE_ALL(double)
+#undef LIEDYN_INSTANTIATE_ALL
 
 namespace {
 

@@ -1,5 +1,8 @@
-// liedyn/liedyn.hpp: the umbrella header, every header of liedyn (DESIGN.md, Layers).
-// Layers are listed in dependency order; each block is one folder include/liedyn/<layer>/.
+/// \file
+/// \brief The umbrella header: every header of liedyn (DESIGN.md, Layers).
+///
+/// Layers are listed in dependency order; each block is one folder include/liedyn/<layer>/.
+/// Including it costs only parsing: templates are instantiated where they are used.
 #pragma once
 
 // core/
@@ -36,3 +39,33 @@
 #include "liedyn/integrate/system.hpp"
 #include "liedyn/integrate/tableaus.hpp"
 #include "liedyn/integrate/unroll.hpp"
+
+// models/
+#include "liedyn/models/added_mass.hpp"
+#include "liedyn/models/airship.hpp"
+#include "liedyn/models/airship_aero.hpp"
+#include "liedyn/models/airship_presets.hpp"
+#include "liedyn/models/airship_trim.hpp"
+#include "liedyn/models/atmosphere.hpp"
+#include "liedyn/models/atmospheric_buoyancy.hpp"
+#include "liedyn/models/body_drag.hpp"
+#include "liedyn/models/motor.hpp"
+#include "liedyn/models/quadrotor.hpp"
+#include "liedyn/models/quadrotor_loads.hpp"
+#include "liedyn/models/quadrotor_presets.hpp"
+#include "liedyn/models/quadrotor_trim.hpp"
+#include "liedyn/models/rotor.hpp"
+#include "liedyn/models/rotor_drag.hpp"
+#include "liedyn/models/rotor_momentum.hpp"
+#include "liedyn/models/wind.hpp"
+
+// control/
+#include "liedyn/control/geometric_controller.hpp"
+#include "liedyn/control/mixer.hpp"
+#include "liedyn/control/trajectory.hpp"
+
+// analysis/
+#include "liedyn/analysis/discretize.hpp"
+#include "liedyn/analysis/linearize.hpp"
+#include "liedyn/analysis/linearize_autodiff.hpp"
+#include "liedyn/analysis/trim.hpp"
