@@ -1,7 +1,7 @@
 /// \file
 /// \brief The umbrella header: every header of liedyn (DESIGN.md, Layers).
 ///
-/// Layers are listed in dependency order; each block is one folder include/liedyn/<layer>/.
+/// Layers are listed in dependency order; each block is one folder, include/liedyn/LAYER/.
 /// Including it costs only parsing: templates are instantiated where they are used.
 #pragma once
 
