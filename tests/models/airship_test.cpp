@@ -2,12 +2,6 @@
 // heaviness gives THEORY.md §6.8's heave acceleration; the Munk moment of §6.4 emerges from ad*;
 // the buoyancy potential; the aerodynamic terms' values, signs and dissipation; servos and
 // clipping; bad parameters; no allocation; float and double. (In time: airship_dynamics_test.)
-// GCC 12 at -O3 reports a false -Warray-bounds inside SE3::coad_apply's comma initializer when
-// Airship<float> inlines it (lie/se3.hpp; the false positive mechanics/gravity.hpp works around);
-// it must be silenced before the headers are read.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Warray-bounds"
-#endif
 
 #include "liedyn/models/airship.hpp"
 
