@@ -77,9 +77,9 @@ class ExponentialProduct
         constexpr int j = decltype(J)::value;
         constexpr double w = Final ? kTable.beta[f][j] : kTable.alpha[i][f][j];
         if constexpr (j == first) {
-          U = step.scaled(w) * Space::group_part(k[j]);
+          U = step.scaled(w) * k[j].template head<Space::group_dim>();
         } else if constexpr (!tableau_is_zero(w)) {
-          U += step.scaled(w) * Space::group_part(k[j]);
+          U += step.scaled(w) * k[j].template head<Space::group_dim>();
         }
       });
       right_exp<Group>(g, U);
@@ -96,7 +96,7 @@ class ExponentialProduct
       constexpr int j = decltype(J)::value;
       constexpr double w = i < kStages ? kTable.a(i, j) : kTable.b(j);
       if constexpr (!tableau_is_zero(w)) {
-        out += step.scaled(w) * Space::vector_part(k[j]);
+        out += step.scaled(w) * k[j].template tail<Space::vector_dim>();
       }
     });
     return out;

@@ -39,18 +39,13 @@ namespace liedyn {
 /// The fixed-step loop of Method (RK4, RK4Projected, LieEuler, CG3, CG4, CF4, RKMK4) on System.
 /// Holds a copy of the system (system() gives access) and the current state.
 template <template <typename> class Method, typename System>
-class FixedStep {
-  static_assert(is_system_v<System>,
-                "FixedStep<Method, System>: see System in integrate/system.hpp");
+class FixedStep : public StepTypes<System> {
+  using Types = StepTypes<System>;
 
  public:
-  using Stepper = Method<System>;          ///< the method stepped, e.g. CG4<System>
-  using Space = typename System::Space;    ///< the state space G x R^n, StateSpace<Group, n>
-  using Group = typename Space::Group;     ///< the Lie group G of the configuration g
-  using State = typename Space::State;     ///< the state (g, x)
-  using Input = typename System::Input;    ///< the input u the System takes
-  using Scalar = typename System::Scalar;  ///< the scalar (float, double or an autodiff scalar)
-  using Real = RealOf<Scalar>;             ///< the real type under Scalar
+  using typename Types::Scalar, typename Types::Real;
+  using typename Types::Space, typename Types::Group, typename Types::State, typename Types::Input;
+  using Stepper = Method<System>;  ///< the method stepped, e.g. CG4<System>
 
   /// A loop on a copy of `system`; call reset() before stepping.
   explicit FixedStep(const System& system) noexcept

@@ -80,11 +80,11 @@ class EmbeddedRungeKutta
       if constexpr (j == first) {
         const Scalar hw = step.scaled(w);
         out.g = Group::embedded_add(y.g, v[j], hw);
-        out.x = y.x + hw * Space::vector_part(k[j]);
+        out.x = y.x + hw * k[j].template tail<Space::vector_dim>();
       } else if constexpr (!tableau_is_zero(w)) {
         const Scalar hw = step.scaled(w);
         out.g = Group::embedded_add(out.g, v[j], hw);
-        out.x += hw * Space::vector_part(k[j]);
+        out.x += hw * k[j].template tail<Space::vector_dim>();
       }
     });
     return out;
@@ -97,14 +97,14 @@ class EmbeddedRungeKutta
     integrate_detail::StageArray<Element, kStages> v;  // embedded velocities G_i hat(K_i)
     Status status = step.derivative(y, kTab.c[0], k[0]);
     if (!ok(status)) return status;  // k[0] unwritten
-    v[0] = Group::embedded_velocity(y.g, Space::group_part(k[0]));
+    v[0] = Group::embedded_velocity(y.g, k[0].template head<Space::group_dim>());
     integrate_detail::static_for<kStages - 1>([&](auto I) {
       constexpr int i = decltype(I)::value + 1;
       if (!ok(status)) return;
       const State y_i = combine<i>(y, v, k, step);
       status = step.derivative(y_i, kTab.c[i], k[i]);
       if (!ok(status)) return;  // k[i] unwritten
-      v[i] = Group::embedded_velocity(y_i.g, Space::group_part(k[i]));
+      v[i] = Group::embedded_velocity(y_i.g, k[i].template head<Space::group_dim>());
     });
     if (!ok(status)) return status;
     State result = combine<kStages>(y, v, k, step);

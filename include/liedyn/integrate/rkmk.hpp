@@ -58,7 +58,7 @@ class MuntheKaas : public CheckedStep<MuntheKaas<Tableau, System>, Tableau, Syst
       if constexpr (row_is_zero(i)) {  // u_i = 0: G_i = g_n, X_i = x, v_i = K_i
         status = step.derivative(y, kTab.c[i], k[i]);
         if (!ok(status)) return;  // k[i] unwritten
-        v[i] = Space::group_part(k[i]);
+        v[i] = k[i].template head<Space::group_dim>();
       } else {
         GroupTangent u_i = GroupTangent::Zero();
         State y_i{y.g, y.x};
@@ -68,14 +68,15 @@ class MuntheKaas : public CheckedStep<MuntheKaas<Tableau, System>, Tableau, Syst
           if constexpr (!tableau_is_zero(w)) {
             const Scalar hw = step.scaled(w);
             u_i += hw * v[j];
-            y_i.x += hw * Space::vector_part(k[j]);
+            y_i.x += hw * k[j].template tail<Space::vector_dim>();
           }
         });
         const KernelAngle<Group> angle(u_i);  // shared by exp(u_i) and Jr(u_i)^-1
         right_exp<Group>(y_i.g, u_i, angle);
         status = step.derivative(y_i, kTab.c[i], k[i]);
         if (!ok(status)) return;  // k[i] unwritten
-        v[i] = apply_right_jacobian_inverse<Group>(u_i, Space::group_part(k[i]), angle);
+        v[i] =
+            apply_right_jacobian_inverse<Group>(u_i, k[i].template head<Space::group_dim>(), angle);
       }
     });
     if (!ok(status)) return status;
@@ -87,7 +88,7 @@ class MuntheKaas : public CheckedStep<MuntheKaas<Tableau, System>, Tableau, Syst
       if constexpr (!tableau_is_zero(w)) {
         const Scalar hw = step.scaled(w);
         u += hw * v[j];
-        result.x += hw * Space::vector_part(k[j]);
+        result.x += hw * k[j].template tail<Space::vector_dim>();
       }
     });
     right_exp<Group>(result.g, u);

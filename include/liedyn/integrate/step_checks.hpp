@@ -199,6 +199,20 @@ struct StepContext {
 
 }  // namespace integrate_detail
 
+/// The types of a step of System, shared by every integrator (CheckedStep) and the fixed-step loop
+/// (FixedStep, integrate/fixed_step.hpp).
+template <typename System>
+struct StepTypes {
+  static_assert(is_system_v<System>,
+                "liedyn integrators take a System: see System in integrate/system.hpp");
+  using Space = typename System::Space;    ///< the state space G x R^n, StateSpace<Group, n>
+  using Group = typename Space::Group;     ///< the Lie group G of the configuration g
+  using State = typename Space::State;     ///< the state (g, x)
+  using Input = typename System::Input;    ///< the input u the System takes
+  using Scalar = typename System::Scalar;  ///< the scalar (float, double or an autodiff scalar)
+  using Real = RealOf<Scalar>;             ///< the real type under Scalar
+};
+
 /// The public `step` of an integrator, the same for every method (DESIGN.md, Integrators): the
 /// entry checks above, once, then `Engine::advance(y, step, out)`, the method itself (a CRTP
 /// base: Engine derives from CheckedStep<Engine, Tableau, System, ...> and makes it a friend).
@@ -217,17 +231,11 @@ template <typename Engine,
           typename Tableau,
           typename System,
           typename EntryTolerance = OnGroupTolerance>
-class CheckedStep {
-  static_assert(is_system_v<System>,
-                "liedyn integrators take a System: see System in integrate/system.hpp");
+class CheckedStep : public StepTypes<System> {
+  using Types = StepTypes<System>;
 
  public:
-  using Space = typename System::Space;    ///< the state space G x R^n, StateSpace<Group, n>
-  using Group = typename Space::Group;     ///< the Lie group G of the configuration g
-  using State = typename Space::State;     ///< the state (g, x)
-  using Input = typename System::Input;    ///< the input u the System takes
-  using Scalar = typename System::Scalar;  ///< the scalar (float, double or an autodiff scalar)
-  using Real = RealOf<Scalar>;             ///< the real type under Scalar
+  using typename Types::Space, typename Types::State, typename Types::Input, typename Types::Scalar;
   static constexpr int kOrder = Tableau::kOrder;  ///< the order of the method
 
   /// One step of size h (s, same unit as t) from the state y at time t, with the input u HELD over
