@@ -1,6 +1,7 @@
 # One executable per tests/**/*_test.cpp, named from its path: tests/lie/so3_test.cpp -> lie_so3_test.
 # tests/consumer/ (separate CMake projects) and tests/fuzz/ (libFuzzer targets) are not unit tests.
 find_package(GTest REQUIRED)
+include(GoogleTest)
 
 file(GLOB_RECURSE liedyn_test_sources CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -12,11 +13,12 @@ foreach(source IN LISTS liedyn_test_sources)
   string(REPLACE "/" "_" name "${name}")
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options)
-  # *_long_test executables are always built (so they cannot rot) but run only on request.
+  # *_long_test executables are always built (so they cannot rot) but run only on request, one
+  # ctest entry per TEST() so that `ctest -j` runs them side by side.
   if(source MATCHES "_long_test\\.cpp$")
     if(LIEDYN_LONG_TESTS)
-      add_test(NAME ${name} COMMAND ${name})
-      set_tests_properties(${name} PROPERTIES LABELS long)
+      gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_PREFIX "${name}." TEST_LIST long_tests)
+      set_tests_properties(${long_tests} PROPERTIES LABELS long TIMEOUT 1800)
     endif()
   else()
     add_test(NAME ${name} COMMAND ${name})
