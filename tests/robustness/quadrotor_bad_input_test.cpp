@@ -2,6 +2,8 @@
 // (docs/embedded.md, "What is checked where"): every parameter check of QuadrotorParams (mass,
 // inertia, gravity, rotors, motors, thrust limits, drag), Quadrotor::make, the rotor command of a
 // step (non-finite: rejected, state untouched; out of range: saturated by the motor model),
+// Quadrotor::saturate for both actuation kinds (kSaturated, kOk, kNotFinite with out untouched;
+// its output is what the dynamics apply),
 // the mixer's saturation report (kSaturated with a usable output), hover trim, and the geometric
 // controller's gains, model and state. Float and double.
 #include <cstring>
@@ -179,6 +181,149 @@ TYPED_TEST(QuadrotorBadInput, OutOfRangeRotorCommandIsSaturated) {
   ASSERT_EQ(RK4<Vehicle>::step(this->vehicle_, this->y_, wild, S(0), S(0.002), a), Status::kOk);
   ASSERT_EQ(RK4<Vehicle>::step(this->vehicle_, this->y_, clamped, S(0), S(0.002), b), Status::kOk);
   EXPECT_TRUE(same_bytes(a.g, b.g) && same_bytes(a.x, b.x));
+}
+
+// saturate() on a motor-driven vehicle with speed limits [300, speed_max] rad/s.
+TYPED_TEST(QuadrotorBadInput, SaturateRotorSpeedReportsClippingAndLeavesOutOnNaN) {
+  using S = TypeParam;
+  using Vehicle = typename TestFixture::Quad;
+  using In = typename TestFixture::Input;
+  auto p = this->params_;
+  p.actuator.speed_min = S(300);
+  Vehicle q;
+  ASSERT_EQ(Vehicle::make(p, q), Status::kOk);
+  const S lo = p.actuator.speed_min;
+  const S hi = p.actuator.speed_max;
+  In out = In::Constant(S(-7));
+  // In range (the limits themselves included): kOk, out = u bit for bit.
+  In u;
+  u << S(400), S(1000), lo, hi;
+  EXPECT_EQ(q.saturate(u, out), Status::kOk);
+  EXPECT_TRUE(same_bytes(out, u));
+  // Above the maximum (one rotor): kSaturated, that rotor at speed_max, the others unchanged.
+  In above = u;
+  above(1) = hi * S(1.5);
+  EXPECT_EQ(q.saturate(above, out), Status::kSaturated);
+  In expected = u;
+  expected(1) = hi;
+  EXPECT_TRUE(same_bytes(out, expected));
+  // Below the minimum (one rotor, and a negative command): kSaturated, at speed_min.
+  In below = u;
+  below(0) = S(299);
+  EXPECT_EQ(q.saturate(below, out), Status::kSaturated);
+  expected = u;
+  expected(0) = lo;
+  EXPECT_TRUE(same_bytes(out, expected));
+  below(2) = S(-1e30);
+  EXPECT_EQ(q.saturate(below, out), Status::kSaturated);
+  EXPECT_TRUE(same_bytes(out, expected));
+  // Non-finite (NaN, +inf, -inf, on any rotor): kNotFinite, out untouched.
+  const Snapshot<In> before(out);
+  for (int i = 0; i < 4; ++i) {
+    for (const S bad : {TestFixture::kNaN, TestFixture::kInf, -TestFixture::kInf}) {
+      In v = above;
+      v(i) = bad;
+      EXPECT_EQ(q.saturate(v, out), Status::kNotFinite);
+      EXPECT_TRUE(before.same(out));
+    }
+  }
+}
+
+// saturate() on a thrust-level vehicle (Lee 2010) with thrust limits [0.5, 20] N.
+TYPED_TEST(QuadrotorBadInput, SaturateRotorThrustReportsClippingAndLeavesOutOnNaN) {
+  using S = TypeParam;
+  using Vehicle = ThrustQuadrotor<S>;
+  using In = typename Vehicle::Input;
+  auto p = lee2010<S>();
+  p.actuator.min = S(0.5);
+  p.actuator.max = S(20);
+  Vehicle q;
+  ASSERT_EQ(Vehicle::make(p, q), Status::kOk);
+  In out = In::Constant(S(-7));
+  In u;
+  u << S(0.5), S(10), S(11), S(20);
+  EXPECT_EQ(q.saturate(u, out), Status::kOk);
+  EXPECT_TRUE(same_bytes(out, u));
+  In wild;
+  wild << S(-3), S(10), S(21), S(1e30);
+  In expected;
+  expected << S(0.5), S(10), S(20), S(20);
+  EXPECT_EQ(q.saturate(wild, out), Status::kSaturated);
+  EXPECT_TRUE(same_bytes(out, expected));
+  In below = u;
+  below(1) = S(0.25);
+  EXPECT_EQ(q.saturate(below, out), Status::kSaturated);
+  expected = u;
+  expected(1) = S(0.5);
+  EXPECT_TRUE(same_bytes(out, expected));
+  const Snapshot<In> before(out);
+  for (int i = 0; i < 4; ++i) {
+    for (const S bad : {TestFixture::kNaN, TestFixture::kInf, -TestFixture::kInf}) {
+      In v = u;
+      v(i) = bad;
+      EXPECT_EQ(q.saturate(v, out), Status::kNotFinite);
+      EXPECT_TRUE(before.same(out));
+    }
+  }
+  // The preset's infinite limits clip nothing.
+  Vehicle ideal;
+  ASSERT_EQ(Vehicle::make(lee2010<S>(), ideal), Status::kOk);
+  EXPECT_EQ(ideal.saturate(wild, out), Status::kOk);
+  EXPECT_TRUE(same_bytes(out, wild));
+}
+
+// What saturate() gives is what the dynamics apply: the derivative (and the IMU) with the raw
+// command equals the one with the saturated command, and differs from an in-range command's.
+TYPED_TEST(QuadrotorBadInput, SaturatedCommandIsWhatTheDynamicsApply) {
+  using S = TypeParam;
+  using In = typename TestFixture::Input;
+  // Motors: hover state, commands beyond both limits.
+  {
+    const auto& q = this->vehicle_;
+    const auto& y = this->y_;
+    In raw;
+    raw << S(-500), this->params_.actuator.speed_max * S(3), S(1e30), this->u_(3);
+    In sat;
+    ASSERT_EQ(q.saturate(raw, sat), Status::kSaturated);
+    EXPECT_FALSE(same_bytes(sat, raw));
+    const auto k_raw = q.derivative(y, raw, S(0.1));
+    const auto k_sat = q.derivative(y, sat, S(0.1));
+    const auto k_trim = q.derivative(y, this->u_, S(0.1));
+    EXPECT_TRUE(same_bytes(k_raw, k_sat));
+    EXPECT_FALSE(same_bytes(k_raw, k_trim));
+    EXPECT_GT((k_raw - k_trim).norm(), S(1));  // the motor rates differ by far more than noise
+    In trim_out;
+    EXPECT_EQ(q.saturate(this->u_, trim_out), Status::kOk);
+    EXPECT_TRUE(same_bytes(trim_out, this->u_));
+  }
+  // Thrusts: hover state of a Lee 2010 vehicle with limits [0.5, 20] N.
+  {
+    using Vehicle = ThrustQuadrotor<S>;
+    auto p = lee2010<S>();
+    p.actuator.min = S(0.5);
+    p.actuator.max = S(20);
+    Vehicle q;
+    ASSERT_EQ(Vehicle::make(p, q), Status::kOk);
+    typename Vehicle::State y;
+    In trim;
+    ASSERT_EQ(q.hover_trim(typename TestFixture::Vec3(S(1), S(2), S(-3)), S(0.2), y, trim),
+              Status::kOk);
+    In raw;
+    raw << S(-4), trim(1), S(35), S(1e20);
+    In sat;
+    ASSERT_EQ(q.saturate(raw, sat), Status::kSaturated);
+    EXPECT_FALSE(same_bytes(sat, raw));
+    const auto k_raw = q.derivative(y, raw, S(0));
+    const auto k_sat = q.derivative(y, sat, S(0));
+    const auto k_trim = q.derivative(y, trim, S(0));
+    EXPECT_TRUE(same_bytes(k_raw, k_sat));
+    EXPECT_FALSE(same_bytes(k_raw, k_trim));
+    EXPECT_GT((k_raw - k_trim).norm(), S(1));
+    const auto imu_raw = q.imu(y, raw, S(0));
+    const auto imu_sat = q.imu(y, sat, S(0));
+    EXPECT_TRUE(same_bytes(imu_raw.specific_force, imu_sat.specific_force));
+    EXPECT_TRUE(same_bytes(q.rotor_thrusts(y, raw), sat));
+  }
 }
 
 TYPED_TEST(QuadrotorBadInput, MixerReportsSaturationAndKeepsTheOutputUsable) {

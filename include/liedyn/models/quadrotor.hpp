@@ -156,6 +156,7 @@ struct ImuSample {
 /// momentum, wind. The input is the commanded rotor speeds [rad/s] (through first-order motors,
 /// models/motor.hpp) or, for kRotorThrust, the rotor thrusts [N] clamped to ThrustLimits.
 /// Out-of-limit commands are clamped, never rejected; only non-finite ones fail (check_input()).
+/// saturate() reports the clamping (kSaturated) and gives the command the dynamics apply.
 /// \tparam Scalar_ float, double or an autodiff scalar.
 /// \tparam A what the input drives (Actuation).
 /// \tparam WindT a wind model (models/wind.hpp).
@@ -237,6 +238,20 @@ class Quadrotor {
   Status check_input(const Input& u) const noexcept {
     return u.allFinite() ? Status::kOk : Status::kNotFinite;
   }
+  /// The command u clamped to the actuator's limits, exactly as derivative() applies it (rotor
+  /// speeds to [speed_min, speed_max] for kRotorSpeed, thrusts to the ThrustLimits for
+  /// kRotorThrust). `out` is written on kOk and kSaturated only.
+  /// \return kNotFinite for a non-finite command (out untouched), kSaturated when a command
+  ///         was clipped to its limit, else kOk (out = u).
+  Status saturate(const Input& u, Input& out) const noexcept {
+    const Status s = check_input(u);
+    if (!ok(s)) return s;
+    const Input c = applied_command(u);
+    bool clipped = false;
+    for (int i = 0; i < N; ++i) clipped = clipped || c(i) < u(i) || c(i) > u(i);
+    out = c;
+    return clipped ? Status::kSaturated : Status::kOk;
+  }
 
   // ---- state access ----
   /// The body twist (omega_B, v_B) [rad/s, m/s], body FRD axes.
@@ -267,16 +282,17 @@ class Quadrotor {
   /// The rotor state the loads see: thrusts, speeds and spin accelerations.
   RotorLoadInput<Scalar, N> load_input(const State& y, const Input& u) const noexcept {
     RotorLoadInput<Scalar, N> in;
+    const Input c = applied_command(u);
     if constexpr (A == Actuation::kRotorSpeed) {
       using std::abs;
       in.speed = rotor_speeds(y);
-      in.speed_rate = params_.actuator.template rates<N>(in.speed, u);
+      in.speed_rate = params_.actuator.template rates<N>(in.speed, c);
       for (int i = 0; i < N; ++i) {
         in.thrust(i) = params_.rotors[static_cast<std::size_t>(i)].k_f * in.speed(i) * abs(in.speed(i));
       }
     } else {
       static_cast<void>(y);
-      for (int i = 0; i < N; ++i) in.thrust(i) = params_.actuator.clamp(u(i));
+      in.thrust = c;
     }
     return in;
   }
@@ -359,6 +375,14 @@ class Quadrotor {
   WindT& wind() noexcept { return mechanics_.forces().wind(); }
 
  private:
+  // The one clamp of the command (used by load_input() and saturate()): MotorParams::clamp
+  // (speeds) or ThrustLimits::clamp (thrusts), per rotor. NaN passes through.
+  Input applied_command(const Input& u) const noexcept {
+    Input c;
+    for (int i = 0; i < N; ++i) c(i) = params_.actuator.clamp(u(i));
+    return c;
+  }
+
   Params params_{};
   Mechanics mechanics_;
 };
