@@ -3,9 +3,9 @@
 // inertia, gravity, rotors, motors, thrust limits, drag), Quadrotor::make, the rotor command of a
 // step (non-finite: rejected, state untouched; out of range: saturated by the motor model),
 // Quadrotor::saturate for both actuation kinds (kSaturated, kOk, kNotFinite with out untouched;
-// its output is what the dynamics apply),
-// the mixer's saturation report (kSaturated with a usable output), hover trim, and the geometric
-// controller's gains, model and state. Float and double.
+// its output is what the dynamics apply), the mixer's saturation report (kSaturated with a
+// usable output), hover trim, and the geometric controller's gains, model and state. Float and
+// double.
 #include <cstring>
 #include <limits>
 
