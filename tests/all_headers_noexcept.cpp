@@ -95,6 +95,58 @@ bool se3_round_trip() noexcept {
   return (back - xi).norm() <= Scalar(64) * liedyn::Tolerance<Scalar>::kEps * xi.norm();
 }
 
+// The public step() of each method lives in a shared base (integrate/step_checks.hpp), which an
+// explicit instantiation of the method's class does not compile: call every method, with a held
+// input and with an input signal, on a rigid body with gravity and buoyancy. True when every
+// step succeeds and stays finite.
+template <typename S, template <typename> class Method>
+bool steps_ok() noexcept {
+  using Body = liedyn::noexcept_check::RigidBody<S>;
+  using V3 = Eigen::Matrix<S, 3, 1>;
+  liedyn::Inertia<liedyn::SE3<S>> inertia;
+  Eigen::Matrix<S, 3, 3> Jc = Eigen::Matrix<S, 3, 3>::Zero();
+  Jc.diagonal() << S(0.007), S(0.007), S(0.012);  // AscTec Hummingbird, RotorS (PARAMETERS.md §2)
+  liedyn::UniformGravity<liedyn::SE3<S>> gravity;
+  liedyn::Buoyancy<liedyn::SE3<S>> buoyancy;
+  liedyn::InputMatrix<liedyn::SE3<S>, 6> forces;
+  if (!liedyn::ok(liedyn::rigid_body_inertia(S(0.716), Jc, inertia)) ||
+      !liedyn::ok(liedyn::UniformGravity<liedyn::SE3<S>>::make(S(0.716), V3::Zero().eval(),
+                                                                gravity)) ||
+      !liedyn::ok(liedyn::Buoyancy<liedyn::SE3<S>>::make(S(1.225), S(1e-3), V3::Zero().eval(),
+                                                         buoyancy)) ||
+      !liedyn::ok(liedyn::InputMatrix<liedyn::SE3<S>, 6>::make(
+          Eigen::Matrix<S, 6, 6>::Identity(), forces))) {
+    return false;
+  }
+  using Potential = liedyn::PotentialSum<liedyn::SE3<S>, liedyn::UniformGravity<liedyn::SE3<S>>,
+                                         liedyn::Buoyancy<liedyn::SE3<S>>>;
+  const Body body(inertia, Potential(gravity, buoyancy), forces);
+  typename Body::State y{liedyn::SE3<S>::identity(), Eigen::Matrix<S, 6, 1>::Zero()};
+  typename Body::Input u;
+  u << S(0.01), S(-0.02), S(0.005), S(0), S(0), S(-7);
+  const auto signal = [u](S t) noexcept -> typename Body::Input { return u * (S(1) + t); };
+  for (int n = 0; n < 10; ++n) {
+    const S t = S(n) * S(0.01);
+    if (!liedyn::ok(Method<Body>::step(body, y, u, t, S(0.01), y))) return false;
+    if (!liedyn::ok(Method<Body>::step(body, y, signal, t, S(0.01), y))) return false;
+  }
+  liedyn::FixedStep<Method, Body> loop(body);
+  if (!liedyn::ok(loop.reset(y, S(0), S(0.01))) || !liedyn::ok(loop.run(10, u))) return false;
+  return liedyn::is_finite(loop.state().g.R) && liedyn::is_finite(loop.state().x);
+}
+
+template <typename S>
+bool every_method_steps() noexcept {
+  return steps_ok<S, liedyn::RK4>() && steps_ok<S, liedyn::RK4Projected>() &&
+         steps_ok<S, liedyn::LieEuler>() && steps_ok<S, liedyn::CG3>() &&
+         steps_ok<S, liedyn::CG4>() && steps_ok<S, liedyn::CF4>() && steps_ok<S, liedyn::RKMK4>();
+}
+
 }  // namespace
 
-int main() { return se3_round_trip<float>() && se3_round_trip<double>() ? 0 : 1; }
+int main() {
+  return se3_round_trip<float>() && se3_round_trip<double>() && every_method_steps<float>() &&
+                 every_method_steps<double>()
+             ? 0
+             : 1;
+}
