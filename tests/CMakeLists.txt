@@ -1,29 +1,110 @@
-# One executable per tests/**/*_test.cpp, named from its path: tests/lie/so3_test.cpp -> lie_so3_test.
-# tests/consumer/ (separate CMake projects) and tests/fuzz/ (libFuzzer targets) are not unit tests.
+# tests/**/*_test.cpp, one ctest entry per file, named from its path:
+# tests/lie/so3_test.cpp -> lie_so3_test. tests/consumer/ (separate CMake projects) and tests/fuzz/
+# (libFuzzer targets) are not unit tests.
+#
+# The files of one folder are linked into one executable, <folder>_tests (models_tests, ...),
+# compiled as a unity build of LIEDYN_TEST_UNITY_BATCH files per translation unit: the tests of
+# a folder instantiate the same templates (Quadrotor<double>, CG4<...>, ...), and compiling them
+# once instead of once per file is what keeps CI inside its budget (models/: 166 s of CPU for five
+# quadrotor test files compiled apart, 102 s as one unit). Each file's ctest entry runs that
+# executable with a filter on the test suites the file defines, so `ctest -R lie_so3_test` still
+# runs exactly the tests of tests/lie/so3_test.cpp. LIEDYN_TEST_UNITY=OFF builds one executable
+# per file instead (the same ctest names).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+option(LIEDYN_TEST_UNITY "Compile the tests of a folder as a unity build (one executable per folder)" ON)
+set(LIEDYN_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity translation unit")
 
 file(GLOB_RECURSE liedyn_test_sources CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER liedyn_test_sources EXCLUDE REGEX "^(consumer|fuzz)/")
 list(SORT liedyn_test_sources)
 
+# The gtest filter that selects the suites defined in `source`: TEST, TEST_F, TEST_P, TYPED_TEST
+# and TYPED_TEST_P suites, with the forms gtest gives them (Suite.Test, Suite/0.Test for typed
+# suites, Prefix/Suite.Test/0 for value-parameterised ones).
+function(liedyn_suite_filter source out)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${source} text)
+  string(REGEX MATCHALL "(TEST|TEST_F|TEST_P|TYPED_TEST|TYPED_TEST_P)\\([ \t\r\n]*[A-Za-z_][A-Za-z0-9_]*"
+    hits "${text}")
+  set(suites "")
+  foreach(hit IN LISTS hits)
+    string(REGEX REPLACE "^[A-Z_]+\\([ \t\r\n]*" "" suite "${hit}")
+    list(APPEND suites ${suite})
+  endforeach()
+  # INSTANTIATE_TEST_SUITE_P(Prefix, Suite, ...) and INSTANTIATE_TYPED_TEST_SUITE_P(Prefix, Suite,
+  # ...) of a suite written elsewhere (tests/lie/group_properties.hpp): Prefix/Suite/...
+  string(REGEX MATCHALL
+    "INSTANTIATE_(TYPED_)?TEST_SUITE_P\\([ \t\r\n]*[A-Za-z0-9_]+[ \t\r\n]*,[ \t\r\n]*[A-Za-z_][A-Za-z0-9_]*"
+    instances "${text}")
+  set(prefixed "")
+  foreach(hit IN LISTS instances)
+    string(REGEX REPLACE "^[A-Z_]+\\([ \t\r\n]*([A-Za-z0-9_]+)[ \t\r\n]*,[ \t\r\n]*" "\\1/"
+      name "${hit}")
+    list(APPEND prefixed "${name}.*" "${name}/*")
+  endforeach()
+  list(REMOVE_DUPLICATES suites)
+  if(NOT suites AND NOT prefixed)
+    message(FATAL_ERROR "liedyn: no test suite found in tests/${source}")
+  endif()
+  # A suite must belong to one file of its folder, or a file's filter would also run another's.
+  get_filename_component(folder ${source} DIRECTORY)
+  foreach(suite IN LISTS suites)
+    get_property(owner GLOBAL PROPERTY liedyn_suite_${folder}_${suite})
+    if(owner AND NOT owner STREQUAL source)
+      message(FATAL_ERROR "liedyn: test suite ${suite} is defined in tests/${owner} and in "
+        "tests/${source}; give each file its own suite names")
+    endif()
+    set_property(GLOBAL PROPERTY liedyn_suite_${folder}_${suite} ${source})
+  endforeach()
+  set(patterns "")
+  foreach(suite IN LISTS suites)
+    list(APPEND patterns "${suite}.*" "${suite}/*" "*/${suite}.*")
+  endforeach()
+  list(APPEND patterns ${prefixed})
+  list(JOIN patterns ":" filter)
+  set(${out} "${filter}" PARENT_SCOPE)
+endfunction()
+
+set(liedyn_test_folders "")
 foreach(source IN LISTS liedyn_test_sources)
   string(REGEX REPLACE "\\.cpp$" "" name "${source}")
   string(REPLACE "/" "_" name "${name}")
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options)
   # *_long_test executables are always built (so they cannot rot) but run only on request, one
   # ctest entry per TEST() so that `ctest -j` runs them side by side.
   if(source MATCHES "_long_test\\.cpp$")
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options)
     if(LIEDYN_LONG_TESTS)
       gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_PREFIX "${name}." TEST_LIST long_tests)
       set_tests_properties(${long_tests} PROPERTIES LABELS long TIMEOUT 1800)
     endif()
+  elseif(LIEDYN_TEST_UNITY)
+    get_filename_component(folder ${source} DIRECTORY)
+    string(REPLACE "/" "_" folder "${folder}")
+    list(APPEND liedyn_test_folders ${folder})
+    list(APPEND liedyn_tests_of_${folder} ${source})
+    liedyn_suite_filter(${source} filter)
+    add_test(NAME ${name} COMMAND ${folder}_tests "--gtest_filter=${filter}")
+    # A filter that matches nothing would pass silently.
+    set_tests_properties(${name} PROPERTIES LABELS unit
+      FAIL_REGULAR_EXPRESSION "Running 0 tests from 0 test suites")
   else()
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS unit)
   endif()
+endforeach()
+
+list(REMOVE_DUPLICATES liedyn_test_folders)
+foreach(folder IN LISTS liedyn_test_folders)
+  add_executable(${folder}_tests ${liedyn_tests_of_${folder}})
+  target_link_libraries(${folder}_tests PRIVATE liedyn::liedyn GTest::gtest_main
+    liedyn_test_options)
+  set_target_properties(${folder}_tests PROPERTIES UNITY_BUILD ON
+    UNITY_BUILD_BATCH_SIZE ${LIEDYN_TEST_UNITY_BATCH})
 endforeach()
 
 # Every header in a TU built as flight code is: no exceptions, no RTTI, no heap (STYLE.md §6).

@@ -19,13 +19,13 @@
 namespace liedyn {
 namespace {
 
-using Quad = Quadrotor<double>;
+using QuadD = Quadrotor<double>;
 using Mat = Eigen::Matrix<double, 16, 16>;
 using MatB = Eigen::Matrix<double, 16, 4>;
 
 struct Hover {
-  Quad q;
-  Quad::State y;
+  QuadD q;
+  QuadD::State y;
   Eigen::Vector4d u;
 };
 
@@ -33,7 +33,7 @@ Hover hover() {
   Hover h;
   QuadrotorParams<double> p = hummingbird<double>();
   p.actuator.tau_down = p.actuator.tau_up;  // smooth motor rate at the trim (no kink)
-  EXPECT_EQ(Quad::make(p, h.q), Status::kOk);
+  EXPECT_EQ(QuadD::make(p, h.q), Status::kOk);
   EXPECT_EQ(h.q.hover_trim(Eigen::Vector3d(0.0, 0.0, -5.0), 0.4, h.y, h.u), Status::kOk);
   return h;
 }
@@ -93,7 +93,7 @@ TEST(DiscretizeTest, BadInputReturnsStatusAndLeavesOutputs) {
   Mat Ad = Mat::Constant(3.0);
   MatB Bd = MatB::Constant(3.0);
   EXPECT_EQ(discretize<RK4>(h.q, h.y, h.u, 0.0, -0.01, Ad, Bd), Status::kInvalidArgument);
-  Quad::State bad = h.y;
+  QuadD::State bad = h.y;
   bad.x(0) = std::nan("");
   EXPECT_EQ(discretize<RK4>(h.q, bad, h.u, 0.0, 0.01, Ad, Bd), Status::kNotFinite);
   LinearizeOptions<double> o;

@@ -48,7 +48,7 @@ using airship_test::Ship;
 using Mat14 = Eigen::Matrix<double, 14, 14>;
 using Mat14x4 = Eigen::Matrix<double, 14, 4>;
 
-constexpr double kRelTol = 1e-7;  // the AD-vs-FD bound, relative to max |entry|
+constexpr double kShipRelTol = 1e-7;  // the AD-vs-FD bound, relative to max |entry|
 
 /// du = (elevator, rudder, thrust, tilt) added to u0, at any scalar (FD: double; AD: the AD
 /// scalar, with u0 at double).
@@ -120,12 +120,12 @@ Ship ship(const Variant& c) {
 }
 
 template <typename M>
-double relative(const M& ad, const M& fd) {
+double ship_relative(const M& ad, const M& fd) {
   const double scale = std::max(1.0, ad.cwiseAbs().maxCoeff());
   return (ad - fd).cwiseAbs().maxCoeff() / scale;
 }
 
-void row(Vehicle v, const char* point, double eA, double eB) {
+void ship_row(Vehicle v, const char* point, double eA, double eB) {
   std::printf("[ jacobian ] %-12s %-40s A %.2e  B %.2e\n", name_of(v), point, eA, eB);
 }
 
@@ -150,10 +150,10 @@ Linearisations both(const Variant& c, const Ship::State& y, const Ship::Input& u
 /// both(), then a row and the bound on A and B.
 void check(const Variant& c, const Ship::State& y, const Ship::Input& u, const char* point) {
   const Linearisations l = both(c, y, u, LinearizeOptions<double>().step);
-  const double eA = relative(l.A_ad, l.A_fd), eB = relative(l.B_ad, l.B_fd);
-  row(c.vehicle, point, eA, eB);
-  EXPECT_LE(eA, kRelTol) << point;
-  EXPECT_LE(eB, kRelTol) << point;
+  const double eA = ship_relative(l.A_ad, l.A_fd), eB = ship_relative(l.B_ad, l.B_fd);
+  ship_row(c.vehicle, point, eA, eB);
+  EXPECT_LE(eA, kShipRelTol) << point;
+  EXPECT_LE(eB, kShipRelTol) << point;
 }
 
 constexpr double kHoverStep = Tolerance<double>::kSqrtEps;  // header comment
@@ -170,17 +170,17 @@ TEST(LinearizeAutodiffAirshipTest, NeutralHoverMatchesFiniteDifferences) {
     const Linearisations l = both(c, y, u, kHoverStep);
     // The same at the default step, to show the O(h) error of |v| v (header comment).
     const Linearisations l3 = both(c, y, u, LinearizeOptions<double>().step);
-    const double eA3 = relative(l3.A_ad, l3.A_fd);
+    const double eA3 = ship_relative(l3.A_ad, l3.A_fd);
     std::printf("[ jacobian ] %-12s %-40s A %.2e (FD step eps^(1/3))\n", name_of(v),
                 "neutral hover", eA3);
     // B without the thrust column (index 2), which is one-sided at T = 0 (header comment).
     Mat14x4 B_ad3 = l.B_ad, B_fd3 = l.B_fd;
     B_ad3.col(2).setZero();
     B_fd3.col(2).setZero();
-    const double eA = relative(l.A_ad, l.A_fd), eB = relative(B_ad3, B_fd3);
-    row(v, "neutral hover (B: elevator, rudder, tilt)", eA, eB);
-    EXPECT_LE(eA, kRelTol) << name_of(v);
-    EXPECT_LE(eB, kRelTol) << name_of(v);
+    const double eA = ship_relative(l.A_ad, l.A_fd), eB = ship_relative(B_ad3, B_fd3);
+    ship_row(v, "neutral hover (B: elevator, rudder, tilt)", eA, eB);
+    EXPECT_LE(eA, kShipRelTol) << name_of(v);
+    EXPECT_LE(eB, kShipRelTol) << name_of(v);
     EXPECT_GT(eA3, eA) << name_of(v);
     // The thrust column: FD is half of AD's right derivative, which is not zero (the propeller
     // pushes forward at tilt 0).
@@ -189,7 +189,7 @@ TEST(LinearizeAutodiffAirshipTest, NeutralHoverMatchesFiniteDifferences) {
     std::printf("[ jacobian ] %-12s %-40s |B_fd - B_ad/2| %.2e (relative)\n", name_of(v),
                 "neutral hover, thrust column at T = 0", half);
     EXPECT_GT(scale, 0.0);
-    EXPECT_LE(half, kRelTol) << name_of(v);
+    EXPECT_LE(half, kShipRelTol) << name_of(v);
   }
 }
 
@@ -335,7 +335,7 @@ TEST(LinearizeAutodiffAirshipTest, CostOfOneCallIsPrinted) {
   const double us_fd = std::chrono::duration<double, std::micro>(t2 - t1).count() / kCalls;
   std::printf("[ cost     ] airship 14x14 + 14x4: AD %.1f us, FD %.1f us per call\n", us_ad, us_fd);
   EXPECT_EQ(failures, 0);
-  EXPECT_LT(relative(A_ad, A_fd), kRelTol);
+  EXPECT_LT(ship_relative(A_ad, A_fd), kShipRelTol);
 }
 
 }  // namespace

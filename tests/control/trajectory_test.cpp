@@ -15,7 +15,7 @@ namespace {
 
 using test::Tol;
 using Vec3 = Eigen::Vector3d;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPiRad = 3.14159265358979323846;
 
 /// Checks v = d/dt position, a = d/dt v, j = d/dt a, s = d/dt j and the heading's derivatives
 /// by central differences at each time in [t0, t1].
@@ -89,12 +89,12 @@ TEST(Trajectory, YawGivesHeadingAndItsDerivatives) {
   struct Spin {
     TrajectoryPoint<double> operator()(double t) const {
       TrajectoryPoint<double> p;
-      p.set_yaw(kPi * t + 0.2 * t * t, kPi + 0.4 * t, 0.4);  // Lee 2010 Case I heading, sped up
+      p.set_yaw(kPiRad * t + 0.2 * t * t, kPiRad + 0.4 * t, 0.4);  // Lee 2010 Case I heading, sped up
       return p;
     }
   };
   check_derivatives(Spin{}, 0.0, 2.0);
-  const TrajectoryPoint<double> p = hold<double>(Vec3(1, 2, 3), kPi / 2);
+  const TrajectoryPoint<double> p = hold<double>(Vec3(1, 2, 3), kPiRad / 2);
   EXPECT_NEAR(p.b1.y(), 1.0, 64.0 * Tol<double>::kEps);
   EXPECT_LE(p.b1_dot.norm(), 0.0);
 }
@@ -106,7 +106,7 @@ TEST(Trajectory, FigureEightMeanSpeedIsArcLengthOverPeriod) {
   f8.a_y = 1.0;
   f8.omega = 0.6;
   const int n = 200000;
-  const double period = 2 * kPi / f8.omega;
+  const double period = 2 * kPiRad / f8.omega;
   double length = 0.0;
   Vec3 prev = f8(0.0).position;
   for (int i = 1; i <= n; ++i) {

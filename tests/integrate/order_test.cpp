@@ -143,13 +143,13 @@ TEST_F(OrderTest, RK4RefusesItsOwnDriftAtCoarseSteps) {
   // plain RK4 (entry check at kOnGroup) on the heavy top: refused within 100 steps of 0.1,
   // accepted over T = 10 at 0.05 and with the same result as the loosened engine
   const auto top = test::make_heavy_top<double>();
-  using Top = test::HeavyTop<double>;
+  using TopD = test::HeavyTop<double>;
   for (const double dt : {0.1, 0.05}) {
-    Top::State y = test::heavy_top_start<double>(), z = y;
+    TopD::State y = test::heavy_top_start<double>(), z = y;
     Status refused = Status::kOk;
     for (int i = 0; i < int(std::lround(10.0 / dt)) && ok(refused); ++i) {
-      refused = RK4<Top>::step(top, y, NoInput{}, i * dt, dt, y);
-      EXPECT_EQ(test::RK4Unprojected<Top>::step(top, z, NoInput{}, i * dt, dt, z), Status::kOk);
+      refused = RK4<TopD>::step(top, y, NoInput{}, i * dt, dt, y);
+      EXPECT_EQ(test::RK4Unprojected<TopD>::step(top, z, NoInput{}, i * dt, dt, z), Status::kOk);
       if (ok(refused)) {
         EXPECT_LE(test::relative_difference(y.g, z.g), 0.0);
       }

@@ -26,7 +26,7 @@ namespace {
 
 using namespace airship_test;  // NOLINT(build/namespaces): test helpers
 
-TEST(AirshipTest, NeutralHoverStaysAtRestFor60Seconds) {
+TEST(AirshipDynamicsTest, NeutralHoverStaysAtRestFor60Seconds) {
   // m = rho V, CoM straight below the CV: every acceleration is zero to rounding, and stays so.
   for (const Preset& preset : presets()) {
     SCOPED_TRACE(preset.name);
@@ -44,7 +44,7 @@ TEST(AirshipTest, NeutralHoverStaysAtRestFor60Seconds) {
   }
 }
 
-TEST(AirshipTest, PitchPendulumInTheLinearisation) {
+TEST(AirshipDynamicsTest, PitchPendulumInTheLinearisation) {
   // Eigenvalues of the 14-state Jacobian in local coordinates at neutral hover, ideal fluid.
   for (const Preset& preset : presets()) {
     SCOPED_TRACE(preset.name);
@@ -71,7 +71,7 @@ TEST(AirshipTest, PitchPendulumInTheLinearisation) {
   }
 }
 
-TEST(AirshipTest, TheoryHullRollFrequencyInTheLinearisation) {
+TEST(AirshipDynamicsTest, TheoryHullRollFrequencyInTheLinearisation) {
   // THEORY.md §6.7: omega_roll^2 = m g r_z / (J_O,xx - (m r_z)^2 / (m + m_Ay)) (I_A,xx = 0, the
   // sway added mass instead): 1.062098 rad/s there, with J_c,xx = 1.2 m 2 b^2/5 = 2234.55 kg m^2
   // unrounded; the preset's printed 2234.6 moves it by 1.1e-5.
@@ -93,7 +93,7 @@ TEST(AirshipTest, TheoryHullRollFrequencyInTheLinearisation) {
   EXPECT_NEAR(best, 1.062098, 2e-5);
 }
 
-TEST(AirshipTest, PitchPendulumInSimulation) {
+TEST(AirshipDynamicsTest, PitchPendulumInSimulation) {
   // 1 deg pitch from rest, CG4 at dt = 0.01 s, period from the up-crossings of theta.
   for (const Preset& preset : presets()) {
     SCOPED_TRACE(preset.name);
@@ -161,7 +161,7 @@ double galilean_gap(double dt, double* shift) {
                    (b.air_twist(lb.state(), t) - a.air_twist(la.state(), t)).norm()});
 }
 
-TEST(AirshipTest, ConstantWindIsGalilean) {
+TEST(AirshipDynamicsTest, ConstantWindIsGalilean) {
   // Exact in the air-mass frame: the gap is the integrators' own error on two different
   // problems, so it is small and falls like dt^4 (aerodynamics and controls on).
   double shift = 0.0;

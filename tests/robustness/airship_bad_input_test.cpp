@@ -13,21 +13,11 @@
 #include "liedyn/models/airship.hpp"
 #include "liedyn/models/airship_presets.hpp"
 
+#include "support/bytes.hpp"
+
 namespace liedyn {
 namespace test {
 namespace {
-
-template <typename T>
-class Snapshot {
- public:
-  explicit Snapshot(const T& x) { std::memcpy(bytes_, static_cast<const void*>(&x), sizeof(T)); }
-  bool same(const T& x) const {
-    return std::memcmp(bytes_, static_cast<const void*>(&x), sizeof(T)) == 0;
-  }
-
- private:
-  unsigned char bytes_[sizeof(T)];
-};
 
 template <typename S>
 class AirshipBadInput : public ::testing::Test {

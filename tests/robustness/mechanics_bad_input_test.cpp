@@ -19,14 +19,11 @@
 #include "liedyn/mechanics/gravity.hpp"
 #include "liedyn/mechanics/inertia.hpp"
 
+#include "support/bytes.hpp"
+
 namespace liedyn {
 namespace test {
 namespace {
-
-template <typename T>
-bool same_bytes(const T& a, const T& b) {
-  return std::memcmp(static_cast<const void*>(&a), static_cast<const void*>(&b), sizeof(T)) == 0;
-}
 
 template <typename S>
 class MechanicsBadInput : public ::testing::Test {

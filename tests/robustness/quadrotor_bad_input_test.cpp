@@ -21,27 +21,11 @@
 #include "liedyn/models/quadrotor.hpp"
 #include "liedyn/models/quadrotor_presets.hpp"
 
+#include "support/bytes.hpp"
+
 namespace liedyn {
 namespace test {
 namespace {
-
-template <typename T>
-bool same_bytes(const T& a, const T& b) {
-  return std::memcmp(static_cast<const void*>(&a), static_cast<const void*>(&b), sizeof(T)) == 0;
-}
-
-// The bytes of an object, padding included (a copy need not copy padding).
-template <typename T>
-class Snapshot {
- public:
-  explicit Snapshot(const T& x) { std::memcpy(bytes_, static_cast<const void*>(&x), sizeof(T)); }
-  bool same(const T& x) const {
-    return std::memcmp(bytes_, static_cast<const void*>(&x), sizeof(T)) == 0;
-  }
-
- private:
-  unsigned char bytes_[sizeof(T)];
-};
 
 template <typename S>
 class QuadrotorBadInput : public ::testing::Test {
