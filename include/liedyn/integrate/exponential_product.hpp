@@ -114,7 +114,8 @@ class ExponentialProduct
       if (!ok(status)) return;
       if constexpr (kTable.base[i] < 0 && kTable.factors[i] == 0 && first_nonzero_a(i) == kStages) {
         static_assert(!kTable.is_base(i), "a stage equal to g_n is never a base");
-        status = step.derivative(y, kTable.c[i], k[i]);  // G_i = g_n, X_i = x: no copy
+        // G_i = g_n, X_i = x: no copy
+        status = step.derivative(y, step.scaled(kTable.c[i]), k[i]);
       } else {
         State y_i;
         if constexpr (kTable.base[i] < 0) {
@@ -126,7 +127,7 @@ class ExponentialProduct
             [&](auto F) { apply_factor<i, decltype(F)::value, false>(y_i.g, k, step); });
         y_i.x = combine<i>(y.x, k, step);
         if constexpr (kTable.is_base(i)) bases[i] = y_i.g;
-        status = step.derivative(y_i, kTable.c[i], k[i]);
+        status = step.derivative(y_i, step.scaled(kTable.c[i]), k[i]);
       }
     });
     if (!ok(status)) return status;

@@ -95,14 +95,14 @@ class EmbeddedRungeKutta
   static Status advance(const State& y, const Step& step, State& out) noexcept {
     integrate_detail::StageArray<typename Space::Tangent, kStages> k;
     integrate_detail::StageArray<Element, kStages> v;  // embedded velocities G_i hat(K_i)
-    Status status = step.derivative(y, kTab.c[0], k[0]);
+    Status status = step.derivative(y, step.scaled(kTab.c[0]), k[0]);
     if (!ok(status)) return status;  // k[0] unwritten
     v[0] = Group::embedded_velocity(y.g, k[0].template head<Space::group_dim>());
     integrate_detail::static_for<kStages - 1>([&](auto I) {
       constexpr int i = decltype(I)::value + 1;
       if (!ok(status)) return;
       const State y_i = combine<i>(y, v, k, step);
-      status = step.derivative(y_i, kTab.c[i], k[i]);
+      status = step.derivative(y_i, step.scaled(kTab.c[i]), k[i]);
       if (!ok(status)) return;  // k[i] unwritten
       v[i] = Group::embedded_velocity(y_i.g, k[i].template head<Space::group_dim>());
     });

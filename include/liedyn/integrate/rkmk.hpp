@@ -56,7 +56,7 @@ class MuntheKaas : public CheckedStep<MuntheKaas<Tableau, System>, Tableau, Syst
       constexpr int i = decltype(I)::value;
       if (!ok(status)) return;
       if constexpr (row_is_zero(i)) {  // u_i = 0: G_i = g_n, X_i = x, v_i = K_i
-        status = step.derivative(y, kTab.c[i], k[i]);
+        status = step.derivative(y, step.scaled(kTab.c[i]), k[i]);
         if (!ok(status)) return;  // k[i] unwritten
         v[i] = k[i].template head<Space::group_dim>();
       } else {
@@ -73,7 +73,7 @@ class MuntheKaas : public CheckedStep<MuntheKaas<Tableau, System>, Tableau, Syst
         });
         const KernelAngle<Group> angle(u_i);  // shared by exp(u_i) and Jr(u_i)^-1
         right_exp<Group>(y_i.g, u_i, angle);
-        status = step.derivative(y_i, kTab.c[i], k[i]);
+        status = step.derivative(y_i, step.scaled(kTab.c[i]), k[i]);
         if (!ok(status)) return;  // k[i] unwritten
         v[i] =
             apply_right_jacobian_inverse<Group>(u_i, k[i].template head<Space::group_dim>(), angle);

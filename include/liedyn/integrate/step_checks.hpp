@@ -188,12 +188,15 @@ struct StepContext {
   /// h w, a tableau coefficient w (stored as double) times the step, through the real type (so
   /// that an autodiff Scalar is built from a constant).
   Scalar scaled(double w) const noexcept { return Scalar(static_cast<RealOf<Scalar>>(w)) * h; }
-  /// k = the System's derivative at the stage point y_i and the stage time t + c h, with the
-  /// input of the source there; kOk, or the input's Status (k unwritten).
+  /// k = the System's derivative at the stage point y_i and the stage time t + ch, with the
+  /// input of the source there; kOk, or the input's Status (k unwritten). `ch` = scaled(c_i),
+  /// computed by the caller, where c_i is a compile-time constant: a double parameter here
+  /// would cost a run-time double-to-float conversion per stage on a single-precision FPU
+  /// wherever this call is not inlined (cmake/ci_arm.sh found __aeabi_d2f at -Os).
   Status derivative(const typename System::Space::State& y_i,
-                    double c,
+                    const Scalar& ch,
                     typename System::Space::Tangent& k) const noexcept {
-    return source.derivative(system, y_i, t + scaled(c), k);
+    return source.derivative(system, y_i, t + ch, k);
   }
 };
 
@@ -216,8 +219,8 @@ struct StepTypes {
 /// The public `step` of an integrator, the same for every method (DESIGN.md, Integrators): the
 /// entry checks above, once, then `Engine::advance(y, step, out)`, the method itself (a CRTP
 /// base: Engine derives from CheckedStep<Engine, Tableau, System, ...> and makes it a friend).
-/// `advance` evaluates stage i through `step.derivative(y_i, c_i, k_i)` (integrate_detail::
-/// StepContext: at t + c_i h, returning the input's Status) and writes `out` only through
+/// `advance` evaluates stage i through `step.derivative(y_i, step.scaled(c_i), k_i)`
+/// (integrate_detail::StepContext: at t + c_i h, returning the input's Status) and writes `out` only through
 /// finish_step; so `out` is written only on kOk and may alias `y`. Status values of both overloads:
 ///   kNotFinite        t or h not finite, or the state not finite;
 ///   kInvalidArgument  h <= 0;
