@@ -6,6 +6,7 @@
 // its output is what the dynamics apply), the mixer's saturation report (kSaturated with a
 // usable output), hover trim, and the geometric controller's gains, model and state. Float and
 // double.
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -343,6 +344,24 @@ TYPED_TEST(QuadrotorBadInput, MixerReportsSaturationAndKeepsTheOutputUsable) {
   EXPECT_EQ((Mixer<S, 4>::make(this->params_.rotors, lo, hi, other)), Status::kNotFinite);
 }
 
+// Fuzzer finding (tests/fuzz/corpus/regress_mixer_overflow): with bounds near the largest finite
+// value, a finite request overflowed to a non-finite allocation reported as kOk/kSaturated.
+TYPED_TEST(QuadrotorBadInput, MixerOverflowFromFiniteRequestIsDiverged) {
+  using S = TypeParam;
+  using M4 = Mixer<S, 4>;
+  const S big = std::numeric_limits<S>::max() / S(4);
+  M4 wide;
+  ASSERT_EQ(M4::make(this->params_.rotors, M4::Vector::Constant(-big), M4::Vector::Constant(big),
+                     wide),
+            Status::kOk);
+  typename M4::Output out;
+  ASSERT_EQ(wide.mix(S(10), typename TestFixture::Vec3(S(0.1), S(0), S(0)), out), Status::kOk);
+  const Snapshot<typename M4::Output> before(out);
+  const typename TestFixture::Vec3 M(big, -big, big);
+  EXPECT_EQ(wide.mix(big, M, out), Status::kDiverged);
+  EXPECT_TRUE(before.same(out));
+}
+
 TYPED_TEST(QuadrotorBadInput, HoverTrimRejectsBadRequestOutputsUntouched) {
   using S = TypeParam;
   using V3 = typename TestFixture::Vec3;
@@ -390,6 +409,26 @@ TYPED_TEST(QuadrotorBadInput, ControllerRejectsBadGainsModelAndState) {
   auto at_rest = this->y_;
   at_rest.x.template head<6>().setZero();
   EXPECT_EQ(geometric_control(at_rest, fall, gains, params, out), Status::kNearSingular);
+  EXPECT_TRUE(before.same(out));
+}
+
+// Fuzzer finding (tests/fuzz/corpus/regress_controller_overflow): finite but extreme inputs
+// overflowed inside the desired-attitude derivatives and came out as a non-finite command with
+// kOk. Now kDiverged, output untouched.
+TYPED_TEST(QuadrotorBadInput, ControllerOverflowFromFiniteInputsIsDiverged) {
+  using S = TypeParam;
+  using V3 = typename TestFixture::Vec3;
+  const auto params = controller_params(this->params_);
+  const auto gains = lee2010_gains(this->params_.mass);
+  GeometricControlOutput<S> out;
+  ASSERT_EQ(geometric_control(this->y_, hold<S>(V3(S(0), S(0), S(-2))), gains, params, out),
+            Status::kOk);
+  const Snapshot<GeometricControlOutput<S>> before(out);
+  // A position error of sqrt(max): finite, but |A|^2 overflows.
+  const S big = std::sqrt(std::numeric_limits<S>::max());
+  TrajectoryPoint<S> far = hold<S>(V3(big, -big, big));
+  far.jerk = V3(big, big, -big);
+  EXPECT_EQ(geometric_control(this->y_, far, gains, params, out), Status::kDiverged);
   EXPECT_TRUE(before.same(out));
 }
 

@@ -171,8 +171,8 @@ void unit_derivatives(const Eigen::Matrix<Scalar, 3, 1>& n, const Eigen::Matrix<
 /// [rad/s, m/s] (angular first, body FRD axes) tracking `ref`. Writes `out` and returns kOk;
 /// the Status of gains.validate() or params.validate() (kNotFinite, kInvalidArgument for bad
 /// gains or params), kNotFinite for non-finite inputs, kNearSingular when the commanded force A
-/// vanishes (|A| <= sqrt(eps) m g: no thrust direction) or b1d is parallel to b3d; `out` is
-/// untouched on any error.
+/// vanishes (|A| <= sqrt(eps) m g: no thrust direction) or b1d is parallel to b3d, kDiverged
+/// when finite inputs overflow to a non-finite output; `out` is untouched on any error.
 template <typename Scalar>
 Status geometric_control(const typename SE3<Scalar>::Element& g,
                          const typename SE3<Scalar>::Tangent& xi,
@@ -262,6 +262,14 @@ Status geometric_control(const typename SE3<Scalar>::Element& g,
   o.R_d = R_d;
   o.Omega_d = W_d;
   o.Omega_d_dot = W_d_dot;
+  // Finite but extreme inputs can overflow on the way (found by the fuzzer): never a non-finite
+  // command with kOk.
+  if (!is_finite_scalar(o.thrust) || !is_finite(o.moment) || !is_finite(o.e_x) ||
+      !is_finite(o.e_v) || !is_finite(o.e_R) || !is_finite(o.e_Omega) ||
+      !is_finite_scalar(o.Psi) || !is_finite(o.R_d) || !is_finite(o.Omega_d) ||
+      !is_finite(o.Omega_d_dot)) {
+    return Status::kDiverged;
+  }
   out = o;
   return Status::kOk;
 }

@@ -97,7 +97,8 @@ class Mixer {
   /// Thrust T [N] (the force is -T e3) and body moment M [N m] (FRD) -> rotor thrusts and
   /// speeds. \return kOk if the request is met exactly, kSaturated when anything was clipped
   ///   (`out` is still written and records what was achieved), kNotFinite for a non-finite
-  ///   request (`out` untouched).
+  ///   request, kDiverged when a finite request overflows to a non-finite output (`out`
+  ///   untouched in both).
   Status mix(const Scalar& T, const Vector3& M, Output& out) const noexcept {
     if (!is_finite_scalar(T) || !M.allFinite()) return Status::kNotFinite;
     using std::sqrt;
@@ -136,6 +137,12 @@ class Mixer {
     const Eigen::Matrix<Scalar, 4, 1> achieved = B_ * t;
     o.thrust = achieved(0);
     o.moment = achieved.template tail<3>();
+    // Finite but extreme requests or bounds can overflow on the way (found by the fuzzer).
+    if (!is_finite(o.thrusts) || !is_finite(o.speeds) || !is_finite_scalar(o.thrust) ||
+        !is_finite(o.moment) || !is_finite_scalar(o.roll_pitch_scale) ||
+        !is_finite_scalar(o.yaw_scale)) {
+      return Status::kDiverged;
+    }
     out = o;
     const bool saturated =
         o.thrust_clipped || o.roll_pitch_scale < Scalar(1) || o.yaw_scale < Scalar(1);
