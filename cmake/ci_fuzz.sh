@@ -35,9 +35,10 @@ fi
 
 mkdir -p "$BUILD_DIR/work"
 start=$SECONDS
-# -O1 -g as libFuzzer and ASan recommend; asserts stay live (no NDEBUG), and EIGEN_NO_MALLOC makes
-# any heap allocation inside Eigen an assertion failure, i.e. a finding.
-"$CXX_FUZZ" -std=c++17 -O1 -g -fno-omit-frame-pointer \
+# -O1 as libFuzzer and ASan recommend, with line tables only (enough for the sanitizers' stack
+# traces, and cheaper to compile than full -g); asserts stay live (no NDEBUG), and EIGEN_NO_MALLOC
+# makes any heap allocation inside Eigen an assertion failure, i.e. a finding.
+"$CXX_FUZZ" -std=c++17 -O1 -gline-tables-only -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
   -DEIGEN_NO_MALLOC -Wall -Wextra -Wshadow -Wconversion -Wdouble-promotion \
   -isystem "$EIGEN_INCLUDE" -Iinclude \

@@ -15,6 +15,8 @@ include(GoogleTest)
 
 option(LIEDYN_TEST_UNITY "Compile the tests of a folder as a unity build (one executable per folder)" ON)
 set(LIEDYN_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity translation unit")
+set(LIEDYN_TEST_OPTIMIZATION "-O1" CACHE STRING
+  "Optimisation of the unit tests in optimised builds (empty: the build type's)")
 
 file(GLOB_RECURSE liedyn_test_sources CONFIGURE_DEPENDS
   RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -105,6 +107,13 @@ foreach(folder IN LISTS liedyn_test_folders)
     liedyn_test_options)
   set_target_properties(${folder}_tests PROPERTIES UNITY_BUILD ON
     UNITY_BUILD_BATCH_SIZE ${LIEDYN_TEST_UNITY_BATCH})
+  # In an optimised build the unit tests are compiled at LIEDYN_TEST_OPTIMIZATION (-O1: about a
+  # quarter less compile time than -O2/-O3 for these TUs; the suite runs in seconds either way).
+  # The long runs, examples and benchmarks keep the build type's optimisation.
+  if(NOT MSVC AND LIEDYN_TEST_OPTIMIZATION)
+    target_compile_options(${folder}_tests PRIVATE
+      $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${LIEDYN_TEST_OPTIMIZATION}>)
+  endif()
 endforeach()
 
 # Every header in a TU built as flight code is: no exceptions, no RTTI, no heap (STYLE.md §6).
