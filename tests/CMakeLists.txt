@@ -110,9 +110,15 @@ foreach(folder IN LISTS liedyn_test_folders)
   # In an optimised build the unit tests are compiled at LIEDYN_TEST_OPTIMIZATION (-O1: about a
   # quarter less compile time than -O2/-O3 for these TUs; the suite runs in seconds either way).
   # The long runs, examples and benchmarks keep the build type's optimisation.
+  # GCC 12 at -O1 with asserts on (-UNDEBUG) warns "may be used uninitialized" inside Eigen's
+  # check_for_aliasing when a matrix is built from a transpose (const Matrix3 Rt = R.transpose(),
+  # SE3::inverse): a false positive that -O2/-O3 do not give, so it is silenced at that level
+  # only (examples, benchmarks and the long runs still compile every header at -O3 -Werror).
   if(NOT MSVC AND LIEDYN_TEST_OPTIMIZATION)
+    set(liedyn_optimised $<CONFIG:Release,RelWithDebInfo,MinSizeRel>)
     target_compile_options(${folder}_tests PRIVATE
-      $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${LIEDYN_TEST_OPTIMIZATION}>)
+      $<${liedyn_optimised}:${LIEDYN_TEST_OPTIMIZATION}>
+      $<$<AND:${liedyn_optimised},$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
   endif()
 endforeach()
 
