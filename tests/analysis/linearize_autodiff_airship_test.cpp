@@ -284,15 +284,9 @@ TEST(LinearizeAutodiffAirshipTest, PitchPendulumEigenvaluesMatchTheory) {
     ASSERT_EQ(linearize_autodiff<ShipAt>(build, airship_test::at_rest(SE3<double>::identity()),
                                          Ship::Input{}, 0.0, A, B, ShipInputMap{}),
               Status::kOk);
-    const Eigen::EigenSolver<Mat14> eig(A, false);
-    ASSERT_EQ(eig.info(), Eigen::Success);
     const double w = airship_test::pitch_omega(s);
-    double best = std::numeric_limits<double>::infinity(), max_real = 0.0;
-    for (int i = 0; i < 14; ++i) {
-      const std::complex<double> l = eig.eigenvalues()(i);
-      if (std::fabs(std::fabs(l.imag()) - w) < std::fabs(best - w)) best = std::fabs(l.imag());
-      if (std::fabs(l.imag()) > 1e-6) max_real = std::max(max_real, std::fabs(l.real()));
-    }
+    const airship_test::PendulumMode mode = airship_test::pendulum_mode(A, w);
+    const double best = mode.omega, max_real = mode.max_real;
     std::printf(
         "[ pendulum/ad ] %-16s period %.4f s from the eigenvalues, %.4f s from the formula "
         "(omega %.6f vs %.6f rad/s, relative %.1e); oscillatory modes max |Re| %.1e\n",

@@ -55,7 +55,7 @@ Top<S> hanging_top() {  // CoM l = 0.3 m below the pivot, m = 2 kg
 template <typename Scalar>
 class LinearizeTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(LinearizeTest, Scalars);
+TYPED_TEST_SUITE(LinearizeTest, Scalars, );
 
 TYPED_TEST(LinearizeTest, HangingTopMatchesTheClosedForm) {
   using S = TypeParam;

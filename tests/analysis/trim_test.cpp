@@ -61,7 +61,7 @@ struct Fails {
 template <typename Scalar>
 class TrimTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(TrimTest, Scalars);
+TYPED_TEST_SUITE(TrimTest, Scalars, );
 
 TYPED_TEST(TrimTest, FindsTheRootOfASquareProblem) {
   using S = TypeParam;

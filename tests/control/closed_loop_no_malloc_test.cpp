@@ -33,7 +33,7 @@ using V3 = Eigen::Matrix<S, 3, 1>;
 template <typename Scalar>
 class ClosedLoopNoMalloc : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ClosedLoopNoMalloc, Scalars);
+TYPED_TEST_SUITE(ClosedLoopNoMalloc, Scalars, );
 
 /// 500 steps (0.5 s) of the Hummingbird on a figure-eight, in wind; returns the final position.
 template <typename S, template <typename> class Method>

@@ -20,7 +20,7 @@ using test::Tol;
 template <typename Scalar>
 class MixerTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(MixerTest, Scalars);
+TYPED_TEST_SUITE(MixerTest, Scalars, );
 
 template <typename S>
 using V3 = Eigen::Matrix<S, 3, 1>;

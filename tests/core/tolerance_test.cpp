@@ -50,7 +50,7 @@ using tolerance_test::FnExp;
 template <typename Scalar>
 class ToleranceTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ToleranceTest, Scalars);
+TYPED_TEST_SUITE(ToleranceTest, Scalars, );
 
 TYPED_TEST(ToleranceTest, EpsilonAndRoots) {
   using T = Tolerance<TypeParam>;

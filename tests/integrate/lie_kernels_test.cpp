@@ -60,7 +60,7 @@ double tolerance() {
 template <typename S>
 class LieKernelsTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(LieKernelsTest, Scalars);
+TYPED_TEST_SUITE(LieKernelsTest, Scalars, );
 
 TYPED_TEST(LieKernelsTest, So3RightExpIsComposeExp) {
   using S = TypeParam;

@@ -30,7 +30,7 @@ Eigen::Matrix<S, 3, 3> noise(std::mt19937& rng) {
 template <typename S>
 class ProjectionTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ProjectionTest, Scalars);
+TYPED_TEST_SUITE(ProjectionTest, Scalars, );
 
 TYPED_TEST(ProjectionTest, NearTheGroupItEqualsTheSvdPolarFactor) {
   using S = TypeParam;

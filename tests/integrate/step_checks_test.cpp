@@ -19,7 +19,7 @@ namespace {
 template <typename S>
 class StepChecksTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(StepChecksTest, Scalars);
+TYPED_TEST_SUITE(StepChecksTest, Scalars, );
 
 TYPED_TEST(StepChecksTest, CheapOnGroupTestIsGroupIsValid) {
   using S = TypeParam;

@@ -107,7 +107,7 @@ using Methods = ::testing::Types<MethodTag<RK4>,
                                  MethodTag<CG4>,
                                  MethodTag<CF4>,
                                  MethodTag<RKMK4>>;
-TYPED_TEST_SUITE(StepContractTest, Methods);
+TYPED_TEST_SUITE(StepContractTest, Methods, );
 
 TYPED_TEST(StepContractTest, GoodStateStepsOk) {
   EXPECT_EQ(this->step_top(this->start_, 0.0, 0.01), Status::kOk);

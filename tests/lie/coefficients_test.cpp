@@ -181,7 +181,7 @@ std::vector<Scalar> t2_grid() {
 template <typename Scalar>
 class CoefficientsTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(CoefficientsTest, Scalars);
+TYPED_TEST_SUITE(CoefficientsTest, Scalars, );
 
 // The switch angles and term counts of INTEGRATORS.md §6 (printed to 6 digits there). L is not
 // compared: the header's series is asin(s)/s in s = sin t (see LSeriesSwitchFollowsTheRule).

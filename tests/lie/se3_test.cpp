@@ -28,7 +28,7 @@ INSTANTIATE_TYPED_TEST_SUITE_P(Se3, GroupProperties, Se3Types, GroupNames);
 template <typename Scalar>
 class Se3Test : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(Se3Test, Scalars);
+TYPED_TEST_SUITE(Se3Test, Scalars, );
 
 template <typename Scalar>
 Eigen::Matrix<Scalar, 6, 6> blocks(const Eigen::Matrix<Scalar, 3, 3>& a,

@@ -30,7 +30,7 @@ INSTANTIATE_TYPED_TEST_SUITE_P(So3, GroupProperties, So3Types, GroupNames);
 template <typename Scalar>
 class So3Test : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(So3Test, Scalars);
+TYPED_TEST_SUITE(So3Test, Scalars, );
 
 using Matrix3L = Eigen::Matrix<long double, 3, 3>;
 using Vector3L = Eigen::Matrix<long double, 3, 1>;

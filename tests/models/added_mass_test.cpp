@@ -17,7 +17,7 @@ namespace {
 template <typename Scalar>
 class AddedMassTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AddedMassTest, Scalars);
+TYPED_TEST_SUITE(AddedMassTest, Scalars, );
 
 TYPED_TEST(AddedMassTest, FinenessFourMatchesTheClassicTable) {
   using S = TypeParam;

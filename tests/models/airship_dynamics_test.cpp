@@ -53,14 +53,9 @@ TEST(AirshipDynamicsTest, PitchPendulumInTheLinearisation) {
     const Ship s = build(p);
     Eigen::Matrix<double, 14, 14> A;
     ASSERT_EQ(linearize(s, at_rest(SE3d::identity()), Ship::Input{}, 0.0, A), Status::kOk);
-    const Eigen::EigenSolver<Eigen::Matrix<double, 14, 14>> eig(A, false);
     const double w = pitch_omega(s);
-    double best = std::numeric_limits<double>::infinity(), max_real = 0.0;
-    for (int i = 0; i < 14; ++i) {
-      const std::complex<double> l = eig.eigenvalues()(i);
-      if (std::fabs(std::fabs(l.imag()) - w) < std::fabs(best - w)) best = std::fabs(l.imag());
-      if (std::fabs(l.imag()) > 1e-6) max_real = std::max(max_real, std::fabs(l.real()));
-    }
+    const PendulumMode mode = pendulum_mode(A, w);
+    const double best = mode.omega, max_real = mode.max_real;
     std::printf(
         "[pendulum/lin] %s: omega = %.6f rad/s (formula %.6f), period %.4f s (formula "
         "%.4f), oscillatory modes max |Re| = %.1e\n",

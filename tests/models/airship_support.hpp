@@ -1,9 +1,13 @@
 // tests/models/airship_support.hpp: shared helpers of the airship tests (tests/models/airship*).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <limits>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "liedyn/models/airship.hpp"
@@ -56,6 +60,28 @@ inline double pitch_omega(const Ship& s) {
   const double JOyy = p.mass.inertia_cm(1, 1) + m * rz * rz;
   const double IAyy = s.added_mass()(1, 1), mAx = s.added_mass()(3, 3);
   return std::sqrt(m * kG0 * rz / ((JOyy + IAyy) - (m * rz) * (m * rz) / (m + mAx)));
+}
+
+/// The oscillatory mode of a linearisation A nearest to omega: its frequency |Im lambda| and the
+/// largest |Re lambda| over every oscillatory mode (|Im| > 1e-6).
+struct PendulumMode {
+  double omega = 0.0;     ///< |Im lambda| of the eigenvalue nearest to the requested omega
+  double max_real = 0.0;  ///< largest |Re lambda| of the oscillatory modes
+};
+template <typename Matrix>
+PendulumMode pendulum_mode(const Matrix& A, double omega) {
+  const Eigen::EigenSolver<Matrix> eig(A, false);
+  EXPECT_EQ(eig.info(), Eigen::Success);
+  PendulumMode m;
+  m.omega = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    const std::complex<double> l = eig.eigenvalues()(i);
+    if (std::fabs(std::fabs(l.imag()) - omega) < std::fabs(m.omega - omega)) {
+      m.omega = std::fabs(l.imag());
+    }
+    if (std::fabs(l.imag()) > 1e-6) m.max_real = std::max(m.max_real, std::fabs(l.real()));
+  }
+  return m;
 }
 
 inline double pitch_of(const SE3d::Element& g) { return -std::asin(g.R(2, 0)); }

@@ -330,7 +330,7 @@ TEST(AirshipTest, BadParametersReturnTheirStatus) {
 template <typename Scalar>
 class AirshipTypedTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AirshipTypedTest, Scalars);
+TYPED_TEST_SUITE(AirshipTypedTest, Scalars, );
 
 TYPED_TEST(AirshipTypedTest, DerivativeIsFiniteAndDoesNotAllocate) {
   using S = TypeParam;

@@ -31,7 +31,7 @@ constexpr Row kTable[] = {
 template <typename Scalar>
 class AtmosphereTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AtmosphereTest, Scalars);
+TYPED_TEST_SUITE(AtmosphereTest, Scalars, );
 
 TEST(AtmosphereTableTest, GeopotentialValuesWithinTheTableRounding) {
   const Atmosphere<double> atm;

@@ -28,7 +28,7 @@ using test::Tol;
 template <typename Scalar>
 class MotorTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(MotorTest, Scalars);
+TYPED_TEST_SUITE(MotorTest, Scalars, );
 
 double rk4_factor(double z) { return 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0; }
 

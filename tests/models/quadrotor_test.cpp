@@ -53,7 +53,7 @@ double hover_drift_tolerance(double T) {
 template <typename Scalar>
 class QuadrotorTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(QuadrotorTest, Scalars);
+TYPED_TEST_SUITE(QuadrotorTest, Scalars, );
 
 /// Some drag on every preset (RotorPy's Crazyflie and RotorS's Hummingbird have no body drag).
 template <typename P>

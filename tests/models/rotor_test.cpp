@@ -29,7 +29,7 @@ double id_tol(S scale) {
 template <typename Scalar>
 class RotorTest : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(RotorTest, Scalars);
+TYPED_TEST_SUITE(RotorTest, Scalars, );
 
 template <typename S>
 using M4 = Eigen::Matrix<S, 4, 4>;

@@ -34,7 +34,7 @@ class AirshipBadInput : public ::testing::Test {
   ShipType ship_;
 };
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AirshipBadInput, Scalars);
+TYPED_TEST_SUITE(AirshipBadInput, Scalars, );
 
 TYPED_TEST(AirshipBadInput, ParamsValidateRejectsEachBadGroup) {
   using S = TypeParam;

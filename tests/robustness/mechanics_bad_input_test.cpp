@@ -58,7 +58,7 @@ class MechanicsBadInput : public ::testing::Test {
   }
 };
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(MechanicsBadInput, Scalars);
+TYPED_TEST_SUITE(MechanicsBadInput, Scalars, );
 
 TYPED_TEST(MechanicsBadInput, InertiaMakeRejectsEachBadMatrix) {
   using S = TypeParam;

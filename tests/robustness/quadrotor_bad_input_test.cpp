@@ -57,7 +57,7 @@ class QuadrotorBadInput : public ::testing::Test {
   Input u_ = Input::Zero();
 };
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(QuadrotorBadInput, Scalars);
+TYPED_TEST_SUITE(QuadrotorBadInput, Scalars, );
 
 TYPED_TEST(QuadrotorBadInput, ParamsValidateRejectsEachBadField) {
   using S = TypeParam;

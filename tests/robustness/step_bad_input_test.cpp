@@ -121,7 +121,7 @@ using Cases = ::testing::Types<
     Case<LieEuler, float>, Case<LieEuler, double>, Case<CG3, float>, Case<CG3, double>,
     Case<CG4, float>, Case<CG4, double>, Case<CF4, float>, Case<CF4, double>,
     Case<RKMK4, float>, Case<RKMK4, double>>;
-TYPED_TEST_SUITE(StepBadInput, Cases);
+TYPED_TEST_SUITE(StepBadInput, Cases, );
 
 TYPED_TEST(StepBadInput, GoodDataStepsOk) {
   EXPECT_EQ(this->step(this->y_, this->u_, this->t_, this->h_), Status::kOk);
@@ -227,7 +227,7 @@ TYPED_TEST(StepBadInput, OverflowingStepIsDivergedNotOk) {
 template <typename S>
 class FixedStepBadInput : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(FixedStepBadInput, Scalars);
+TYPED_TEST_SUITE(FixedStepBadInput, Scalars, );
 
 TYPED_TEST(FixedStepBadInput, ResetRejectsBadStepAndStateAndChangesNothing) {
   using S = TypeParam;
