@@ -168,6 +168,23 @@ TYPED_TEST(QuadrotorBadInput, OutOfRangeRotorCommandIsSaturated) {
   EXPECT_TRUE(same_bytes(a.g, b.g) && same_bytes(a.x, b.x));
 }
 
+// saturate() with NaN, +inf or -inf on any one rotor of `base`: kNotFinite, `out` untouched.
+template <typename Vehicle>
+void expect_non_finite_rejected(const Vehicle& q, const typename Vehicle::Input& base,
+                                typename Vehicle::Input& out) {
+  using S = typename Vehicle::Scalar;
+  const Snapshot<typename Vehicle::Input> before(out);
+  for (int i = 0; i < 4; ++i) {
+    for (const S bad : {std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity(),
+                        -std::numeric_limits<S>::infinity()}) {
+      typename Vehicle::Input v = base;
+      v(i) = bad;
+      EXPECT_EQ(q.saturate(v, out), Status::kNotFinite);
+      EXPECT_TRUE(before.same(out));
+    }
+  }
+}
+
 // saturate() on a motor-driven vehicle with speed limits [300, speed_max] rad/s.
 TYPED_TEST(QuadrotorBadInput, SaturateRotorSpeedReportsClippingAndLeavesOutOnNaN) {
   using S = TypeParam;
@@ -203,15 +220,7 @@ TYPED_TEST(QuadrotorBadInput, SaturateRotorSpeedReportsClippingAndLeavesOutOnNaN
   EXPECT_EQ(q.saturate(below, out), Status::kSaturated);
   EXPECT_TRUE(same_bytes(out, expected));
   // Non-finite (NaN, +inf, -inf, on any rotor): kNotFinite, out untouched.
-  const Snapshot<In> before(out);
-  for (int i = 0; i < 4; ++i) {
-    for (const S bad : {TestFixture::kNaN, TestFixture::kInf, -TestFixture::kInf}) {
-      In v = above;
-      v(i) = bad;
-      EXPECT_EQ(q.saturate(v, out), Status::kNotFinite);
-      EXPECT_TRUE(before.same(out));
-    }
-  }
+  expect_non_finite_rejected(q, above, out);
 }
 
 // saturate() on a thrust-level vehicle (Lee 2010) with thrust limits [0.5, 20] N.
@@ -241,15 +250,7 @@ TYPED_TEST(QuadrotorBadInput, SaturateRotorThrustReportsClippingAndLeavesOutOnNa
   expected = u;
   expected(1) = S(0.5);
   EXPECT_TRUE(same_bytes(out, expected));
-  const Snapshot<In> before(out);
-  for (int i = 0; i < 4; ++i) {
-    for (const S bad : {TestFixture::kNaN, TestFixture::kInf, -TestFixture::kInf}) {
-      In v = u;
-      v(i) = bad;
-      EXPECT_EQ(q.saturate(v, out), Status::kNotFinite);
-      EXPECT_TRUE(before.same(out));
-    }
-  }
+  expect_non_finite_rejected(q, u, out);
   // The preset's infinite limits clip nothing.
   Vehicle ideal;
   ASSERT_EQ(Vehicle::make(lee2010<S>(), ideal), Status::kOk);
