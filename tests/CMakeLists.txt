@@ -69,6 +69,12 @@ function(liedyn_suite_filter source out)
   set(${out} "${filter}" PARENT_SCOPE)
 endfunction()
 
+# Non-template helpers shared by the tests, compiled once (tests/support/*.cpp): what is costly to
+# instantiate and is not under test itself, such as Eigen::EigenSolver for a reference spectrum.
+add_library(liedyn_test_support STATIC support/eigenvalues.cpp)
+target_link_libraries(liedyn_test_support PRIVATE liedyn_test_options)
+target_link_libraries(liedyn_test_support PUBLIC Eigen3::Eigen)
+
 set(liedyn_test_folders "")
 foreach(source IN LISTS liedyn_test_sources)
   string(REGEX REPLACE "\\.cpp$" "" name "${source}")
@@ -77,7 +83,7 @@ foreach(source IN LISTS liedyn_test_sources)
   # ctest entry per TEST() so that `ctest -j` runs them side by side.
   if(source MATCHES "_long_test\\.cpp$")
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options)
+    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options liedyn_test_support)
     if(LIEDYN_LONG_TESTS)
       gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_PREFIX "${name}." TEST_LIST long_tests)
       set_tests_properties(${long_tests} PROPERTIES LABELS long TIMEOUT 1800)
@@ -94,7 +100,7 @@ foreach(source IN LISTS liedyn_test_sources)
       FAIL_REGULAR_EXPRESSION "Running 0 tests from 0 test suites")
   else()
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options)
+    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options liedyn_test_support)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS unit)
   endif()
@@ -104,7 +110,7 @@ list(REMOVE_DUPLICATES liedyn_test_folders)
 foreach(folder IN LISTS liedyn_test_folders)
   add_executable(${folder}_tests ${liedyn_tests_of_${folder}})
   target_link_libraries(${folder}_tests PRIVATE liedyn::liedyn GTest::gtest_main
-    liedyn_test_options)
+    liedyn_test_options liedyn_test_support)
   set_target_properties(${folder}_tests PROPERTIES UNITY_BUILD ON
     UNITY_BUILD_BATCH_SIZE ${LIEDYN_TEST_UNITY_BATCH})
   # In an optimised build the unit tests are compiled at LIEDYN_TEST_OPTIMIZATION (-O1: about a

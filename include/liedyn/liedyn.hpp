@@ -8,6 +8,7 @@
 // core/
 #include "liedyn/core/assert.hpp"
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/random.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"

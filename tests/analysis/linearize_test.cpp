@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "liedyn/lie/so3.hpp"
@@ -19,6 +19,7 @@
 #include "liedyn/mechanics/potential.hpp"
 
 #include "support/tolerances.hpp"
+#include "support/eigenvalues.hpp"
 
 namespace liedyn {
 namespace {
@@ -80,9 +81,10 @@ TYPED_TEST(LinearizeTest, HangingTopMatchesTheClosedForm) {
   EXPECT_LT(test::scaled_error(A, A_want, A_want.norm()), tol);
   EXPECT_LT(test::scaled_error(B, B_want, B_want.norm()), tol);
   // omega^2 = m g l / J_xx from the eigenvalues.
-  const Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> eig(A.template cast<double>(), false);
+  const Eigen::VectorXcd ev = test::eigenvalues(A.template cast<double>());
+  ASSERT_EQ(ev.size(), 6);
   double best = 0.0;
-  for (int i = 0; i < 6; ++i) best = std::max(best, std::fabs(eig.eigenvalues()(i).imag()));
+  for (int i = 0; i < 6; ++i) best = std::max(best, std::fabs(ev(i).imag()));
   EXPECT_NEAR(best / std::sqrt(mgl / 0.4), 1.0, 10.0 * tol);
 }
 

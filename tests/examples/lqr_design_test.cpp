@@ -9,11 +9,11 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "../../examples/lqr_hover.hpp"
 #include "liedyn/core/status.hpp"
+#include "support/eigenvalues.hpp"
 
 namespace {
 
@@ -38,9 +38,9 @@ TEST(LqrDesignExampleTest, DoublingAgreesWithFixedPointIteration) {
     P = Pn;
   }
   const double dP = (d.P - P).norm() / P.norm(), dK = (d.K - K).norm() / K.norm();
-  const Eigen::EigenSolver<Mat> eig(d.Ad - d.Bd * d.K, false);
-  ASSERT_EQ(eig.info(), Eigen::Success);
-  const double rho = eig.eigenvalues().cwiseAbs().maxCoeff();
+  const Eigen::VectorXcd ev = liedyn::test::eigenvalues(d.Ad - d.Bd * d.K);
+  ASSERT_EQ(ev.size(), 16);
+  const double rho = ev.cwiseAbs().maxCoeff();
   std::printf("[ lqr_design ] 16 states: %d doublings, residual %.2e, closed-loop rho %.6f "
               "(Eigen %.6f); fixed point (%d iterations): |dP|/|P| %.2e, |dK|/|K| %.2e\n",
               d.report.iterations, d.report.residual, d.report.closed_loop, rho, iterations, dP,

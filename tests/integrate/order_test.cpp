@@ -184,6 +184,10 @@ Convergence float_convergence(const System& system,
 TEST_F(OrderTest, FloatSlopesOfLieEulerAndCg3) {
   // Lie-Euler on (a) and (c) (on (b) it is pre-asymptotic at these steps even in double: 1.28),
   // CG3 on (a) and (b) (on (c) float rounding of the 10 m-scale position swamps it at 0.05).
+  // CG3 on (a) is measured on the pair 0.2 -> 0.1: at 0.05 its error (9.90e-6 in double) is only
+  // five times the float rounding accumulated over the run (about 2e-6), so that pair's slope
+  // moves by 0.3 when J^-1 changes by one ulp (2.99 with J^-1 from Eigen's LLT, 3.28 with that
+  // of SmallCholesky, which differs from it by an ulp in 1/2 and 1/3); 0.2 -> 0.1 is 3.0 in both.
   const auto a = test::make_free_body<float>();
   const auto b = test::make_heavy_top<float>();
   const auto c = test::make_se3_body<float>();
@@ -195,12 +199,13 @@ TEST_F(OrderTest, FloatSlopesOfLieEulerAndCg3) {
       a, test::free_body_start<float>(), Eigen::Vector3f::Zero().eval(), ref(Problem::kFreeBody));
   const Convergence cg_b =
       float_convergence<CG3>(b, test::heavy_top_start<float>(), NoInput{}, ref(Problem::kHeavyTop));
-  std::printf("float slopes (0.1 -> 0.05): LieEuler (a) %.2f (c) %.2f, CG3 (a) %.2f (b) %.2f\n",
-              le_a.finest_config_slope(), le_c.finest_config_slope(), cg_a.finest_config_slope(),
-              cg_b.finest_config_slope());
+  std::printf("float slopes (0.1 -> 0.05): LieEuler (a) %.2f (c) %.2f, CG3 (b) %.2f; "
+              "(0.2 -> 0.1): CG3 (a) %.2f\n",
+              le_a.finest_config_slope(), le_c.finest_config_slope(), cg_b.finest_config_slope(),
+              cg_a.config_slope(1));
   EXPECT_NEAR(le_a.finest_config_slope(), 1.0, kSlopeTol);
   EXPECT_NEAR(le_c.finest_config_slope(), 1.0, kSlopeTol);
-  EXPECT_NEAR(cg_a.finest_config_slope(), 3.0, kSlopeTol);
+  EXPECT_NEAR(cg_a.config_slope(1), 3.0, kSlopeTol);
   EXPECT_NEAR(cg_b.finest_config_slope(), 3.0, kSlopeTol);
 }
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "liedyn/analysis/linearize.hpp"
@@ -20,6 +20,7 @@
 #include "liedyn/models/airship_presets.hpp"
 
 #include "models/airship_support.hpp"
+#include "support/eigenvalues.hpp"
 
 namespace liedyn {
 namespace {
@@ -78,10 +79,11 @@ TEST(AirshipDynamicsTest, TheoryHullRollFrequencyInTheLinearisation) {
       ((p.mass.inertia_cm(0, 0) + m * rz * rz) - (m * rz) * (m * rz) / (m + s.added_mass()(4, 4))));
   Eigen::Matrix<double, 14, 14> A;
   ASSERT_EQ(linearize(s, at_rest(SE3d::identity()), Ship::Input{}, 0.0, A), Status::kOk);
-  const Eigen::EigenSolver<Eigen::Matrix<double, 14, 14>> eig(A, false);
+  const Eigen::VectorXcd ev = test::eigenvalues(A);
+  ASSERT_EQ(ev.size(), 14);
   double best = 0.0;
   for (int i = 0; i < 14; ++i) {
-    const double im = std::fabs(eig.eigenvalues()(i).imag());
+    const double im = std::fabs(ev(i).imag());
     if (std::fabs(im - formula) < std::fabs(best - formula)) best = im;
   }
   EXPECT_NEAR(best / formula, 1.0, 1e-6);

@@ -7,11 +7,12 @@
 #include <limits>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include "liedyn/models/airship.hpp"
 #include "liedyn/models/airship_presets.hpp"
+#include "support/eigenvalues.hpp"
 
 namespace liedyn {
 namespace airship_test {
@@ -71,12 +72,12 @@ struct PendulumMode {
 };
 template <typename Matrix>
 PendulumMode pendulum_mode(const Matrix& A, double omega) {
-  const Eigen::EigenSolver<Matrix> eig(A, false);
-  EXPECT_EQ(eig.info(), Eigen::Success);
+  const Eigen::VectorXcd ev = test::eigenvalues(A);
+  EXPECT_EQ(ev.size(), A.rows());
   PendulumMode m;
   m.omega = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < A.rows(); ++i) {
-    const std::complex<double> l = eig.eigenvalues()(i);
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    const std::complex<double> l = ev(i);
     if (std::fabs(std::fabs(l.imag()) - omega) < std::fabs(m.omega - omega)) {
       m.omega = std::fabs(l.imag());
     }

@@ -37,10 +37,10 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/integrate/system.hpp"
@@ -145,9 +145,9 @@ Status solve_trim(const Problem& problem,
       for (int j = 0; j < N; ++j) {
         Ad(j, j) += lambda * (A(j, j) + tiny * (scale > Scalar(0) ? scale : Scalar(1)));
       }
-      const Eigen::LDLT<MatrixN> ldlt(Ad);
-      dx = ldlt.solve(-g);
-      if (ldlt.info() != Eigen::Success || !is_finite(dx)) {
+      const SmallCholesky<Scalar, N> llt(Ad);  // Ad is SPD for lambda > 0, to rounding
+      if (llt.ok()) dx = llt.template solve<1>(-g);
+      if (!llt.ok() || !is_finite(dx)) {
         lambda *= Scalar(10);
         continue;
       }

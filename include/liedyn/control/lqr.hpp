@@ -12,10 +12,10 @@
 /// K, P and the report are written only on kOk. Allocation-free, float and double.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "liedyn/control/riccati.hpp"
+#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/status.hpp"
 
 namespace liedyn {
@@ -33,9 +33,9 @@ Status discrete_lqr(const Eigen::Matrix<Scalar, N, N>& A,
   RiccatiReport<Scalar> r;
   const Status s = solve_dare(A, B, Q, R, X, r);
   if (!ok(s)) return s;
-  const Eigen::LLT<Eigen::Matrix<Scalar, M, M>> llt(R + B.transpose() * X * B);
-  if (llt.info() != Eigen::Success) return Status::kNearSingular;  // solve_dare checked it
-  K = llt.solve(B.transpose() * X * A);
+  const SmallCholesky<Scalar, M> llt(R + B.transpose() * X * B);
+  if (!llt.ok()) return Status::kNearSingular;  // solve_dare checked it
+  K = llt.template solve<N>(B.transpose() * X * A);
   P = X;
   report = r;
   return Status::kOk;
@@ -66,9 +66,9 @@ Status continuous_lqr(const Eigen::Matrix<Scalar, N, N>& A,
   RiccatiReport<Scalar> r;
   const Status s = solve_care(A, B, Q, R, X, r);
   if (!ok(s)) return s;
-  const Eigen::LLT<Eigen::Matrix<Scalar, M, M>> llt(R);
-  if (llt.info() != Eigen::Success) return Status::kNearSingular;  // solve_care checked it
-  K = llt.solve(B.transpose() * X);
+  const SmallCholesky<Scalar, M> llt(R);
+  if (!llt.ok()) return Status::kNearSingular;  // solve_care checked it
+  K = llt.template solve<N>(B.transpose() * X);
   P = X;
   report = r;
   return Status::kOk;

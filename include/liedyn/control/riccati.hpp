@@ -50,13 +50,12 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "liedyn/control/controllability.hpp"
 #include "liedyn/control/stability.hpp"
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 
@@ -103,17 +102,17 @@ Status check_and_form_g(const Eigen::Matrix<Scalar, N, N>& A,
     return Status::kNotFinite;
   }
   if (!is_symmetric(Q) || !is_symmetric(R)) return Status::kNotSymmetric;
-  const Eigen::LLT<Eigen::Matrix<Scalar, M, M>> llt(R);
-  if (llt.info() != Eigen::Success) return Status::kNotPositiveDefinite;
+  const SmallCholesky<Scalar, M> llt(R);
+  if (!llt.ok()) return Status::kNotPositiveDefinite;
   // Q >= 0 (to rounding): Q + 64 n eps ||Q||_F I has a Cholesky factor exactly when the least
   // eigenvalue of Q exceeds -64 n eps ||Q||_F (a rank-deficient Q = C^T C may come out of
   // rounding with an eigenvalue of -eps ||Q||).
   const Scalar q_tol = Scalar(Real(64) * Real(N) * Tolerance<Scalar>::kEps) * Q.norm();
   const Eigen::Matrix<Scalar, N, N> shifted =
       Q + (q_tol > Scalar(0) ? q_tol : Scalar(1)) * Eigen::Matrix<Scalar, N, N>::Identity();
-  const Eigen::LLT<Eigen::Matrix<Scalar, N, N>> llt_q(shifted);
-  if (llt_q.info() != Eigen::Success) return Status::kNotPositiveDefinite;
-  Eigen::Matrix<Scalar, N, N> g = B * llt.solve(B.transpose());
+  const SmallCholesky<Scalar, N> llt_q(shifted);
+  if (!llt_q.ok()) return Status::kNotPositiveDefinite;
+  Eigen::Matrix<Scalar, N, N> g = B * llt.template solve<N>(B.transpose());
   symmetrize(g);
   G = g;
   return Status::kOk;
@@ -134,9 +133,10 @@ Status doubling(const Eigen::Matrix<Scalar, N, N>& A0,
   Scalar previous = Scalar(0);
   bool in_quadratic_regime = false;
   for (int k = 1; k <= kMaxIterations; ++k) {
-    const Eigen::PartialPivLU<Mat> lu(Mat::Identity() + Gk * Hk);
-    const Mat WA = lu.solve(Ak);
-    const Mat WG = lu.solve(Gk);
+    const SmallLu<Scalar, N> lu(Mat::Identity() + Gk * Hk);
+    if (!lu.ok()) return Status::kDiverged;
+    const Mat WA = lu.template solve<N>(Ak);
+    const Mat WG = lu.template solve<N>(Gk);
     const Mat An = Ak * WA;
     Mat Gn = Gk + Ak * WG * Ak.transpose();
     Mat Hn = Hk + Ak.transpose() * Hk * WA;
@@ -194,9 +194,9 @@ Status solve_dare(const Eigen::Matrix<Scalar, N, N>& A,
   if (!ok(s)) return s;
   // Check: K = (R + B^T X B)^-1 B^T X A stabilises, and X satisfies the equation.
   const MatM S = R + B.transpose() * X * B;
-  const Eigen::LLT<MatM> llt(S);
-  if (llt.info() != Eigen::Success) return Status::kDiverged;
-  const Eigen::Matrix<Scalar, M, N> K = llt.solve(B.transpose() * X * A);
+  const SmallCholesky<Scalar, M> llt(S);
+  if (!llt.ok()) return Status::kDiverged;
+  const Eigen::Matrix<Scalar, M, N> K = llt.template solve<N>(B.transpose() * X * A);
   const Scalar rho = spectral_radius<Scalar, N>(A - B * K);
   const Scalar margin = Scalar(Real(64) * Real(N) * Tolerance<Scalar>::kEps);
   if (!(rho < Scalar(1) - margin)) return Status::kNoSolution;
@@ -249,10 +249,12 @@ Status solve_care(const Eigen::Matrix<Scalar, N, N>& A,
   if (!(gamma > Scalar(0))) return Status::kNoSolution;
   const Mat I = Mat::Identity();
   const Mat Ag = A - gamma * I;
-  const Eigen::PartialPivLU<Mat> lu_ag(Ag);
+  const SmallLu<Scalar, N> lu_ag(Ag);
+  if (!lu_ag.ok()) return Status::kDiverged;
   const Mat Ag_inv = lu_ag.inverse();
   const Mat W = Ag.transpose() + Q * Ag_inv * G;
-  const Eigen::PartialPivLU<Mat> lu_w(W);
+  const SmallLu<Scalar, N> lu_w(W);
+  if (!lu_w.ok()) return Status::kDiverged;
   const Mat W_inv = lu_w.inverse();
   const Mat A0 = I + Scalar(2) * gamma * W_inv.transpose();
   Mat G0 = Scalar(2) * gamma * Ag_inv * G * W_inv;

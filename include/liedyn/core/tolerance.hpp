@@ -27,13 +27,32 @@ using RealOf = typename Eigen::NumTraits<Scalar>::Literal;
 
 namespace detail {
 
-/// x^(1/n) for x > 0, n >= 1, by Newton's method from above with a fixed iteration count.
+/// One Newton step y -> ((n - 1) y + x / y^(n-1)) / n towards x^(1/n).
+constexpr double nth_root_step(double x, double y, int n) {
+  double y_pow = 1.0;
+  for (int j = 0; j < n - 1; ++j) y_pow *= y;
+  return (static_cast<double>(n - 1) * y + x / y_pow) / static_cast<double>(n);
+}
+
+/// x^(1/n) for x > 0, n >= 1: the 800th iterate of Newton's method from max(x, 1) (from above).
+/// The iteration reaches a fixed point, or a two-cycle between adjacent doubles, within a few
+/// dozen steps; the loop stops there and returns the iterate the 800th step would give, so
+/// the value does not depend on how long the compiler's constant evaluation runs (it is the
+/// same, bit for bit, as running all 800 steps) and each root costs a few dozen steps of
+/// constant evaluation instead of 800.
 constexpr double nth_root(double x, int n) {
+  constexpr int kSteps = 800;
   double y = x > 1.0 ? x : 1.0;
-  for (int iter = 0; iter < 800; ++iter) {
-    double y_pow = 1.0;
-    for (int j = 0; j < n - 1; ++j) y_pow *= y;
-    y = (static_cast<double>(n - 1) * y + x / y_pow) / static_cast<double>(n);
+  double before = -1.0;  // the iterate two steps back
+  for (int iter = 0; iter < kSteps; ++iter) {
+    const double next = nth_root_step(x, y, n);
+    // (a == b written as !(a < b) && !(a > b): -Wfloat-equal; these are exact comparisons.)
+    if (!(next < y) && !(next > y)) return y;  // fixed point
+    if (!(next < before) && !(next > before)) {  // two-cycle (y, next)
+      return (kSteps - iter) % 2 == 1 ? next : y;
+    }
+    before = y;
+    y = next;
   }
   return y;
 }
@@ -92,10 +111,12 @@ struct SeriesSwitch {
  public:
   /// N: the number of series terms used below the switch.
   static constexpr int kTerms = terms();
+  /// t_s in double (kAngle before rounding to Real).
+  static constexpr double kAngleD = angle_for(kTerms);
   /// t_s: the series is used for t < t_s.
-  static constexpr Real kAngle = static_cast<Real>(angle_for(kTerms));
+  static constexpr Real kAngle = static_cast<Real>(kAngleD);
   /// t_s^2, compared against t^2 so that no sqrt is taken below the switch.
-  static constexpr Real kAngle2 = static_cast<Real>(angle_for(kTerms) * angle_for(kTerms));
+  static constexpr Real kAngle2 = static_cast<Real>(kAngleD * kAngleD);
 };
 
 namespace detail {

@@ -163,6 +163,15 @@ void axis_and_angle(const Vector& w, Vector& n, typename Vector::Scalar& t) noex
   t = scale * r;
 }
 
+/// cot(t/2) from s = sin t and c = cos t, in the form without cancellation: s / (1 - c) where
+/// c < 0 (exact at pi, where s -> 0 and 1 - c = 2), (1 + c) / s where c >= 0 (near 2 pi,
+/// 1 - c cancels and 1 + c does not; only s -> 0 remains, the true pole of cot(t/2) there).
+/// D and the large-angle Jacobian inverses (lie/so3.hpp) both use it.
+template <typename Scalar>
+Scalar cot_half(const Scalar& s, const Scalar& c) noexcept {
+  return c < Scalar(0) ? Scalar(s / (Scalar(1) - c)) : Scalar((Scalar(1) + c) / s);
+}
+
 /// True when F is evaluated by its series at t2 = t^2 (SeriesPolicy).
 template <typename F, typename Scalar>
 bool in_series(const Scalar& t2) noexcept {
@@ -216,12 +225,7 @@ class AngleFunctions {
   /// D = 1/t^2 - (1 + cos t) / (2 t sin t) = (1 - (t/2) cot(t/2)) / t^2.
   Scalar D() const noexcept {
     if (in_series<FnD>(t2_)) return series_value<FnD>(t2_);
-    // cot(t/2) = sin t / (1 - cos t) = (1 + cos t) / sin t: the first where cos t < 0 (exact at
-    // pi, where sin t -> 0 and 1 - cos t = 2), the second where cos t >= 0 (near 2 pi, 1 - cos t
-    // cancels and 1 + cos t does not; only sin t -> 0 remains, the true pole of D).
-    const Scalar cot_half =
-        c_ < Scalar(0) ? Scalar(s_ / (Scalar(1) - c_)) : Scalar((Scalar(1) + c_) / s_);
-    return (Scalar(1) - Scalar(0.5) * t_ * cot_half) / t2_;
+    return (Scalar(1) - Scalar(0.5) * t_ * lie_detail::cot_half(s_, c_)) / t2_;
   }
   /// Q2 = (t^2 + 2 cos t - 2) / (2 t^4) = (1/2 - B) / t^2.
   Scalar Q2() const noexcept {

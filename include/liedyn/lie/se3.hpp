@@ -315,62 +315,59 @@ struct SE3 {
   }
 
  private:
-  // Q(w, v) of Barfoot's left Jacobian, with the coefficients of one AngleFunctions.
-  static Matrix3 q_block(const Matrix3& W, const Matrix3& V,
-                         const lie_detail::AngleFunctions<Scalar>& f) noexcept {
-    const Matrix3 WV = W * V;
-    const Matrix3 VW = V * W;
-    const Matrix3 WVW = WV * W;
-    const Matrix3 WW = W * W;
-    return Scalar(0.5) * V + f.C() * (WV + VW + WVW) + f.Q2() * (WW * V + VW * W - Scalar(3) * WVW) +
-           f.Q3() * (WVW * W + WW * VW);
-  }
-  // Q(w, v) at |w| >= 1/eps, on the unit axis N = hat(n) with W = t N and the coefficients
-  // times their powers of t (C t, C t^2, Q2 t^2, Q3 t^3), so that nothing overflows.
-  static Matrix3 q_block_large(const typename Rotation::LargeAngle& a, const Matrix3& V) noexcept {
-    const Matrix3 N = Rotation::hat(a.n);
+  // Q(w, v) of Barfoot's left Jacobian,
+  //   Q = V/2 + C (WV + VW + WVW) + Q2 (WWV + VWW - 3 WVW) + Q3 (WVWW + WWVW),
+  // written on a matrix N = W / k with the coefficients times their powers of k:
+  //   Q = V/2 + c1 (NV + VN) + c2 NVN + q2 (NNV + VNN - 3 NVN) + q3 (NVNN + NNVN),
+  // c1 = C k, c2 = C k^2, q2 = Q2 k^2, q3 = Q3 k^3. Below the large-angle path k = 1 (N = W);
+  // on it N = hat(n), the unit axis, and k = t, so that no power of t can overflow.
+  static Matrix3 q_block(const Matrix3& N, const Matrix3& V, const Scalar& c1, const Scalar& c2,
+                         const Scalar& q2, const Scalar& q3) noexcept {
     const Matrix3 NV = N * V;
     const Matrix3 VN = V * N;
     const Matrix3 NVN = NV * N;
     const Matrix3 NN = N * N;
-    const Scalar Ct = (a.t - a.s) / (a.t * a.t), Ct2 = (a.t - a.s) / a.t;
-    const Scalar Q2t2 = Scalar(0.5) - (Scalar(1) - a.c) / (a.t * a.t);
-    const Scalar Q3t3 = (Scalar(2) * a.t - Scalar(3) * a.s + a.t * a.c) / (Scalar(2) * a.t * a.t);
-    return Scalar(0.5) * V + Ct * (NV + VN) + Ct2 * NVN + Q2t2 * (NN * V + VN * N - Scalar(3) * NVN) +
-           Q3t3 * (NVN * N + NN * VN);
+    return Scalar(0.5) * V + c1 * (NV + VN) + c2 * NVN + q2 * (NN * V + VN * N - Scalar(3) * NVN) +
+           q3 * (NVN * N + NN * VN);
   }
-  static Matrix3 q_of(const Tangent& xi, const Matrix3& W, const Matrix3& V,
-                      const lie_detail::AngleFunctions<Scalar>& f, bool large) noexcept {
-    if (large) return q_block_large(typename Rotation::LargeAngle(xi.template head<3>()), V);
-    return q_block(W, V, f);
-  }
-  static Matrix jacobian(const Tangent& xi) noexcept {  // left Jacobian at xi
+  // The left Jacobian's blocks at xi: J = Jl(w) (or its inverse, kInverse) and Q(w, v), from one
+  // evaluation of the coefficients (or the large-angle terms).
+  template <bool kInverse>
+  static void jacobian_blocks(const Tangent& xi, Matrix3& J, Matrix3& Q) noexcept {
     const Vector3 w = xi.template head<3>();
-    const Matrix3 W = Rotation::hat(w);
     const Matrix3 V = Rotation::hat(xi.template tail<3>());
     const Scalar t2 = w.squaredNorm();
-    const bool large = !(t2 < Scalar(lie_detail::kLargeAngle2<Real>));
-    const lie_detail::AngleFunctions<Scalar> f(large ? Scalar(0) : t2);
-    const Matrix3 J = Rotation::left_jacobian(w);
+    if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
+      const typename Rotation::LargeAngle a(w);
+      const Scalar tt = a.t * a.t;
+      J = kInverse ? Rotation::left_jacobian_inverse(w) : Rotation::left_jacobian(w);
+      Q = q_block(Rotation::hat(a.n), V, (a.t - a.s) / tt, (a.t - a.s) / a.t,
+                  Scalar(0.5) - (Scalar(1) - a.c) / tt,
+                  (Scalar(2) * a.t - Scalar(3) * a.s + a.t * a.c) / (Scalar(2) * tt));
+      return;
+    }
+    const lie_detail::AngleFunctions<Scalar> f(t2);
+    J = kInverse ? Rotation::left_jacobian_inverse(w, f) : Rotation::left_jacobian(w, f);
+    const Scalar C = f.C();
+    Q = q_block(Rotation::hat(w), V, C, C, f.Q2(), f.Q3());
+  }
+  static Matrix jacobian(const Tangent& xi) noexcept {  // left Jacobian at xi
+    Matrix3 J, Q;
+    jacobian_blocks<false>(xi, J, Q);
     Matrix M;
     M.template topLeftCorner<3, 3>() = J;
     M.template topRightCorner<3, 3>().setZero();
-    M.template bottomLeftCorner<3, 3>() = q_of(xi, W, V, f, large);
+    M.template bottomLeftCorner<3, 3>() = Q;
     M.template bottomRightCorner<3, 3>() = J;
     return M;
   }
   static Matrix jacobian_inverse(const Tangent& xi) noexcept {  // inverse left Jacobian at xi
-    const Vector3 w = xi.template head<3>();
-    const Matrix3 W = Rotation::hat(w);
-    const Matrix3 V = Rotation::hat(xi.template tail<3>());
-    const Scalar t2 = w.squaredNorm();
-    const bool large = !(t2 < Scalar(lie_detail::kLargeAngle2<Real>));
-    const lie_detail::AngleFunctions<Scalar> f(large ? Scalar(0) : t2);
-    const Matrix3 Ji = Rotation::left_jacobian_inverse(w);
+    Matrix3 Ji, Q;
+    jacobian_blocks<true>(xi, Ji, Q);
     Matrix M;
     M.template topLeftCorner<3, 3>() = Ji;
     M.template topRightCorner<3, 3>().setZero();
-    M.template bottomLeftCorner<3, 3>() = -(Ji * q_of(xi, W, V, f, large) * Ji);
+    M.template bottomLeftCorner<3, 3>() = -(Ji * Q * Ji);
     M.template bottomRightCorner<3, 3>() = Ji;
     return M;
   }

@@ -152,6 +152,17 @@ struct SO3 {
   static Matrix left_jacobian_inverse(const Tangent& w) noexcept {
     return jacobian_inverse(w, Scalar(-1));
   }
+  /// Jl(w) = I + B W + C W^2 with the coefficients f = Coefficients(|w|^2) already evaluated
+  /// (below the large-angle path: |w| < 1/eps; SE3's Jacobians share f with their Q block).
+  static Matrix left_jacobian(const Tangent& w,
+                              const lie_detail::AngleFunctions<Scalar>& f) noexcept {
+    return jacobian_with(hat(w), Scalar(1), f);
+  }
+  /// Jl(w)^-1 = I - W/2 + D W^2 with the coefficients f of w already evaluated (as above).
+  static Matrix left_jacobian_inverse(const Tangent& w,
+                                      const lie_detail::AngleFunctions<Scalar>& f) noexcept {
+    return jacobian_inverse_with(hat(w), Scalar(-1), f);
+  }
 
   // ---- fused operations: equal to their definitions to rounding, without temporaries ----
   /// The coefficient functions of the angle |w| (lie/coefficients.hpp), so that exp(w) and
@@ -305,11 +316,6 @@ struct SO3 {
       s = sin(t);
       c = cos(t);
     }
-    /// cot(t/2), as sin t / (1 - cos t) where cos t < 0 and (1 + cos t) / sin t where
-    /// cos t >= 0 (the form without cancellation, as lie_detail::AngleFunctions::D).
-    Scalar cot_half() const noexcept {
-      return c < Scalar(0) ? Scalar(s / (Scalar(1) - c)) : Scalar((Scalar(1) + c) / s);
-    }
   };
 
  private:
@@ -326,8 +332,10 @@ struct SO3 {
       return Matrix::Identity() + (sign * (Scalar(1) - a.c) / a.t) * N +
              ((a.t - a.s) / a.t) * (N * N);
     }
-    const lie_detail::AngleFunctions<Scalar> f(t2);
-    const Matrix W = hat(w);
+    return jacobian_with(hat(w), sign, lie_detail::AngleFunctions<Scalar>(t2));
+  }
+  static Matrix jacobian_with(const Matrix& W, const Scalar& sign,
+                              const lie_detail::AngleFunctions<Scalar>& f) noexcept {
     return Matrix::Identity() + (sign * f.B()) * W + f.C() * (W * W);
   }
   // I + sign W/2 + D W^2
@@ -337,10 +345,12 @@ struct SO3 {
       const LargeAngle a(w);
       const Matrix N = hat(a.n);
       return Matrix::Identity() + (sign * Scalar(0.5) * a.t) * N +
-             (Scalar(1) - Scalar(0.5) * a.t * a.cot_half()) * (N * N);
+             (Scalar(1) - Scalar(0.5) * a.t * lie_detail::cot_half(a.s, a.c)) * (N * N);
     }
-    const lie_detail::AngleFunctions<Scalar> f(t2);
-    const Matrix W = hat(w);
+    return jacobian_inverse_with(hat(w), sign, lie_detail::AngleFunctions<Scalar>(t2));
+  }
+  static Matrix jacobian_inverse_with(const Matrix& W, const Scalar& sign,
+                                      const lie_detail::AngleFunctions<Scalar>& f) noexcept {
     return Matrix::Identity() + (sign * Scalar(0.5)) * W + f.D() * (W * W);
   }
 };

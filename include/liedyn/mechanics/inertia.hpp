@@ -23,10 +23,10 @@
 /// (mechanics/centroidal_inertia.hpp: origin at the centre of mass, blockwise, no 6x6 product).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/se3.hpp"
@@ -67,12 +67,9 @@ class Inertia {
       return Status::kNotSymmetric;
     }
     const Matrix sym = Scalar(0.5) * (I + I.transpose());
-    const Eigen::LLT<Matrix> llt(sym);  // fails on a pivot <= 0: not positive definite
-    if (llt.info() != Eigen::Success) return Status::kNotPositiveDefinite;
-    // Symmetrised into a new matrix: `inv = (inv + inv.transpose()) / 2` in place would alias
-    // (Eigen reads inv.transpose() while writing inv) and leave I^-1 slightly non-symmetric.
-    const Matrix inv_llt = llt.solve(Matrix::Identity());
-    const Matrix inv = Scalar(0.5) * (inv_llt + inv_llt.transpose());
+    const SmallCholesky<Scalar, Group::dim> llt(sym);  // fails on a pivot <= 0: not SPD
+    if (!llt.ok()) return Status::kNotPositiveDefinite;
+    const Matrix inv = llt.inverse();  // symmetric by construction
     if (!is_finite(inv)) return Status::kNearSingular;
     // kappa_F^2 = |I / s|_F^2 |s I^-1|_F^2 with s = max |I_ij| (no overflow before the test), on
     // the plain real values (an autodiff scalar's derivatives play no part in the check).
@@ -164,8 +161,7 @@ Status rigid_body_inertia(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc
     return Status::kNotSymmetric;
   }
   {  // Jc itself must be SPD (the 6x6 matrix is SPD iff Jc is, given m > 0).
-    const Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>> llt(Jc);
-    if (llt.info() != Eigen::Success) return Status::kNotPositiveDefinite;
+    if (!SmallCholesky<Scalar, 3>(Jc).ok()) return Status::kNotPositiveDefinite;
   }
   const Eigen::Matrix<Scalar, 3, 3> mr = m * SO3<Scalar>::hat(r);
   typename SE3<Scalar>::Matrix I;

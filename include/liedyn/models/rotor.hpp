@@ -29,10 +29,10 @@
 #include <array>
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 
@@ -168,13 +168,19 @@ Status allocation_pseudo_inverse(const Eigen::Matrix<Scalar, 4, N>& B,
   }
   const Eigen::Matrix<Scalar, 4, 1> inv_norm = row_norm.cwiseInverse();
   const Eigen::Matrix<Scalar, 4, N> Bn = inv_norm.asDiagonal() * B;
-  const Eigen::LDLT<Eigen::Matrix<Scalar, 4, 4>> ldlt(Bn * Bn.transpose());
-  const Eigen::Matrix<Scalar, 4, 1> D = ldlt.vectorD().cwiseAbs();
-  if (ldlt.info() != Eigen::Success ||
-      !(D.minCoeff() > Scalar(64) * Scalar(Tolerance<Scalar>::kEps) * D.maxCoeff())) {
+  // The Gram matrix has a unit diagonal, so the unpivoted Cholesky pivots d_j measure how far
+  // row j is from the span of the rows before it.
+  const SmallCholesky<Scalar, 4> llt(Bn * Bn.transpose());
+  if (!llt.ok()) return Status::kNearSingular;
+  Scalar d_min = llt.pivot(0), d_max = llt.pivot(0);
+  for (int j = 1; j < 4; ++j) {
+    d_min = llt.pivot(j) < d_min ? llt.pivot(j) : d_min;
+    d_max = llt.pivot(j) > d_max ? llt.pivot(j) : d_max;
+  }
+  if (!(d_min > Scalar(64) * Scalar(Tolerance<Scalar>::kEps) * d_max)) {
     return Status::kNearSingular;
   }
-  const Eigen::Matrix<Scalar, 4, 4> G_inv = ldlt.solve(Eigen::Matrix<Scalar, 4, 4>::Identity());
+  const Eigen::Matrix<Scalar, 4, 4> G_inv = llt.inverse();
   P = Bn.transpose() * G_inv * inv_norm.asDiagonal();
   return Status::kOk;
 }
