@@ -7,12 +7,10 @@
 /// a Riccati iterate): the same algorithms (unblocked, the same pivot order), so the same
 /// results to rounding, at a fraction of the compile cost. Eigen's decompositions instantiate
 /// their blocked kernels and triangular-solve machinery for every matrix size and scalar they
-/// meet: LLT<6x6> and a solve against the identity cost 1.7 s of GCC 12 CPU in a translation
-/// unit of their own, and the inertia checks alone accounted for 5 % of the test suite's
-/// compile time (docs/benchmarks.md#build-cost). A loop over fixed bounds costs almost
-/// nothing to instantiate, runs as fast at these sizes, and works at any scalar that has
-/// +, -, *, / and comparisons (float, double, an autodiff scalar: pivots are compared on
-/// their values).
+/// meet, which made these one-time checks the dearest code of many translation units
+/// (docs/benchmarks.md#build-cost). A loop over fixed bounds costs little to instantiate and
+/// works at any scalar that has +, -, *, / and comparisons (float, double, an autodiff scalar:
+/// pivots are compared on their values).
 ///
 /// Every function is noexcept and allocation-free; a factorisation reports failure (a pivot
 /// that is not positive, or zero, or not finite) through its `ok()`, never by throwing.
