@@ -27,7 +27,7 @@ enum class LIEDYN_NODISCARD Status : std::uint8_t {
   kNotPositiveDefinite,  ///< an inertia that is not positive definite
   kSaturated,          ///< a command was clipped to its limits (the result is still usable)
   kNoSolution,         ///< a solver (trim, ...) found no solution
-  kDiverged,           ///< an iteration did not converge, or a state became non-finite
+  kDiverged,           ///< a step gave a non-finite state, or an iterative solver did not converge
 };
 
 /// True when `s` is Status::kOk.
@@ -45,7 +45,9 @@ constexpr const char* message(Status s) noexcept {
     case Status::kNotPositiveDefinite: return "matrix is not positive definite";
     case Status::kSaturated: return "command saturated at its limits";
     case Status::kNoSolution: return "no solution exists for the request";
-    case Status::kDiverged: return "iteration diverged or did not converge";
+    case Status::kDiverged:
+      return "diverged: a step gave a non-finite state (step too large, or the model blew up), "
+             "or an iterative solver did not converge";
   }
   return "unknown status";
 }

@@ -20,8 +20,9 @@
 /// The wrapper GroundContact<Vehicle, N> is itself a System (integrate/system.hpp): its
 /// derivative is the vehicle's plus I^-1 wrench in the twist rate, I the vehicle's generalised
 /// inertia (mechanics().inertia(): the rigid body for the quadrotor, rigid body plus added mass
-/// for the airship). It requires an SE3 vehicle whose state holds the body twist in x.head<6>()
-/// and whose derivative holds its rate in segment<6>(6) (models/quadrotor.hpp,
+/// for the airship). It requires an SE3 vehicle composed on EulerPoincare with a
+/// MechanicalLayout, `Vehicle::Layout` (mechanics/state_views.hpp): the body twist and its rate
+/// are read and written through the layout's twist() and twist_rate() views (models/quadrotor.hpp,
 /// models/airship.hpp).
 ///
 /// Step-size limit. Linearised at rest on level ground, the contacts give the twist-and-pose
@@ -124,8 +125,8 @@ class GroundContact {
   using Tangent6 = Eigen::Matrix<Scalar, 6, 1>;      ///< a twist or wrench
   using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;       ///< 6x6 matrix
   static_assert(std::is_same_v<typename Space::Group, SE3<Scalar>>,
-                "GroundContact: an SE3 vehicle (twist in x.head<6>(), its rate in "
-                "derivative().segment<6>(6))");
+                "GroundContact: an SE3 vehicle with a MechanicalLayout (Vehicle::Layout: "
+                "mechanics/state_views.hpp)");
 
   /// A vehicle-less placeholder; build with make().
   GroundContact() noexcept = default;
@@ -145,7 +146,7 @@ class GroundContact {
   typename Space::Tangent derivative(const State& y, const Input& u,
                                      const Scalar& t) const noexcept {
     typename Space::Tangent k = vehicle_.derivative(y, u, t);
-    k.template segment<6>(6) += vehicle_.mechanics().inertia().solve(contact_wrench(y));
+    Vehicle::Layout::twist_rate(k) += vehicle_.mechanics().inertia().solve(contact_wrench(y));
     return k;
   }
   /// The vehicle's check_input (if it has one), else every coefficient finite.
@@ -170,7 +171,7 @@ class GroundContact {
 
   /// The contact wrench (torque, force) in body axes at state y.
   Tangent6 contact_wrench(const State& y, int* in_contact = nullptr) const noexcept {
-    const Tangent6 xi = y.x.template head<6>();
+    const Tangent6 xi = Vehicle::Layout::twist(y);
     return ground_contact_wrench<Scalar, N>(params_, y.g.R, y.g.p, xi.template head<3>(),
                                             xi.template tail<3>(), in_contact);
   }

@@ -120,7 +120,8 @@ class QuadrotorLevelFlight {
                                        const typename Quad::Space::Tangent& f) const noexcept {
     static_cast<void>(y);
     static_cast<void>(u);
-    return f.template segment<6>(6);
+    typename Quad::Space::Tangent k = f;
+    return Quad::Layout::twist_rate(k);
   }
 
   /// The trim of a solved z; the Status of point(), or kNoSolution when a rotor speed is
