@@ -137,6 +137,25 @@ struct SeriesPolicy {
   /// a_0 ... a_{kTerms-1}, rounded to Real.
   static constexpr detail::CoefficientTable<Real, kTerms> kTable =
       detail::coefficient_table<F, Real, kTerms>();
+
+ private:
+  // The angle below which the first kShort terms suffice: their first omitted term
+  // |a_kShort| t^(2 kShort) is eps/4 |a_0| there.
+  static constexpr int kShort = kTerms < 4 ? kTerms : 4;
+  static constexpr double short_angle2() {
+    if (kShort >= kTerms) return angle() * angle();
+    const double t = detail::nth_root(
+        0.25 * kEpsD * detail::abs_value(F::coefficient(0) / F::coefficient(kShort)), 2 * kShort);
+    return t * t < angle() * angle() ? t * t : angle() * angle();
+  }
+
+ public:
+  /// The terms of the short series, used below kShortAngle2: 4 (or kTerms if fewer). An
+  /// integrator stage's angle h |w| is about 1e-3 rad, where 9 terms of A are 6 too many; below
+  /// kShortAngle (0.046 rad for A in double, 0.57 in float) 4 terms reach the same eps/4.
+  static constexpr int kShortTerms = kShort;
+  /// The square of the angle below which kShortTerms terms are used.
+  static constexpr Real kShortAngle2 = static_cast<Real>(short_angle2());
 };
 
 /// The trig-free angle t_f of Real (the file comment): below it every coefficient is a series.
@@ -177,13 +196,28 @@ template <typename F, typename Scalar>
 bool in_series(const Scalar& t2) noexcept {
   return t2 < SeriesPolicy<RealOf<Scalar>, F>::kAngle2;
 }
-/// F's series at t2 by Horner's rule, with SeriesPolicy's terms.
+/// a_0 + t2 (a_1 + t2 (... a_{n-1})) by Horner's rule over the first n entries of `table`,
+/// unrolled at compile time (a loop over a constant table was not unrolled by GCC at -O2).
+template <int n, int k = 0, typename Table, typename Scalar>
+Scalar horner(const Table& table, const Scalar& t2) noexcept {
+  if constexpr (k == n - 1) {
+    return Scalar(table.a[k]);
+  } else {
+    return Scalar(table.a[k]) + t2 * horner<n, k + 1>(table, t2);
+  }
+}
+
+/// F's series at t2 by Horner's rule, with SeriesPolicy's terms: kShortTerms below
+/// kShortAngle2, kTerms above.
 template <typename F, typename Scalar>
 Scalar series_value(const Scalar& t2) noexcept {
   using Policy = SeriesPolicy<RealOf<Scalar>, F>;
-  Scalar r = Scalar(Policy::kTable.a[Policy::kTerms - 1]);
-  for (int k = Policy::kTerms - 2; k >= 0; --k) r = Scalar(Policy::kTable.a[k]) + t2 * r;
-  return r;
+  if constexpr (Policy::kShortTerms < Policy::kTerms) {
+    if (t2 < Scalar(Policy::kShortAngle2)) {
+      return horner<Policy::kShortTerms>(Policy::kTable, t2);
+    }
+  }
+  return horner<Policy::kTerms>(Policy::kTable, t2);
 }
 
 /// The coefficient functions at one angle, sharing one sqrt and one sin/cos evaluation.

@@ -238,8 +238,9 @@ struct SE3 {
     const Vector3 w = xi.template head<3>();
     const Vector3 v = xi.template tail<3>();
     const Vector3 wxv = w.cross(v);
-    g.p += g.R * (v + f.B() * wxv + f.C() * w.cross(wxv));
-    Rotation::right_multiply_exp(g.R, w, f);
+    const Scalar B = f.B();
+    g.p += g.R * (v + B * wxv + f.C() * w.cross(wxv));
+    Rotation::right_multiply_exp(g.R, w, f.A(), B);
   }
   /// Jr(xi)^-1 k (= right_jacobian_inverse(xi) * k to rounding), without the 6x6 matrix:
   /// Jr(xi)^-1 = [[Ji, 0], [-Ji Q Ji, Ji]] with Ji = Jr(w)^-1 and Q = Q(-w, -v), so the linear

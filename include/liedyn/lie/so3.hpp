@@ -184,8 +184,13 @@ struct SO3 {
   }
   /// R <- R exp(w) with the coefficients of w already evaluated (coefficients(w)).
   static void right_multiply_exp(Element& R, const Tangent& w, const Coefficients& f) noexcept {
-    const Scalar A = f.A();
-    const Tangent Bw = f.B() * w;
+    right_multiply_exp(R, w, f.A(), f.B());
+  }
+  /// R <- R exp(w) with A = sin t / t and B = (1 - cos t) / t^2 of w already evaluated (SE3's
+  /// exponential needs B for its translation too, and each coefficient is evaluated once).
+  static void right_multiply_exp(Element& R, const Tangent& w, const Scalar& A,
+                                 const Scalar& B) noexcept {
+    const Tangent Bw = B * w;
     const Scalar d = Scalar(1) - Bw.dot(w);
     const Scalar Aw0 = A * w(0), Aw1 = A * w(1), Aw2 = A * w(2);
     const Scalar b01 = Bw(0) * w(1), b02 = Bw(0) * w(2), b12 = Bw(1) * w(2);
