@@ -15,7 +15,10 @@
 ///     eps/4 at t_f. Below t_f no sqrt, sin, cos or division is evaluated at all, which is what
 ///     makes an integrator stage's exponential cheap (its angle h |w| is small);
 ///   - so F is a series below max(t_s(F), t_f) and a closed form above
-///     (docs/integrators.md#series-thresholds).
+///     (docs/integrators.md#series-thresholds);
+///   - below the smaller angle where its first 4 terms already reach eps/4 (0.046 rad for A in
+///     double, 0.57 rad in float), F takes those 4 terms only: an integrator stage's angle is
+///     about 1e-3 rad (docs/benchmarks.md#after-the-redesign).
 /// Closed forms avoid cancellation: B = A^2/(1 + cos t) for cos t > 0, (1 - cos t)/t^2
 /// otherwise; D through cot(t/2) = sin t / (1 - cos t) where cos t < 0 and (1 + cos t) / sin t
 /// where cos t >= 0 (so D stays accurate at pi and up to its pole at 2 pi, where 1 - cos t
