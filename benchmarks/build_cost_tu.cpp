@@ -8,13 +8,13 @@
 #include <cstdio>
 
 #include "liedyn/liedyn.hpp"
+#include "probe_body.hpp"
 
 namespace {
 
-using S = double;
-using G = liedyn::SE3<S>;
-using Body = liedyn::
-    EulerPoincare<G, liedyn::Inertia<G>, liedyn::UniformGravity<G>, liedyn::InputMatrix<G, 6>>;
+using probe::Body;
+using probe::G;
+using probe::S;
 
 template <template <typename> class Method>
 liedyn::Status fly(const Body& body, Body::State& y, const Body::Input& u) {
@@ -31,12 +31,7 @@ int main() {
   liedyn::Inertia<G> inertia;
   liedyn::UniformGravity<G> gravity;
   liedyn::InputMatrix<G, 6> forces;
-  const Eigen::Matrix3d J = Eigen::Vector3d(0.007, 0.007, 0.012).asDiagonal();
-  if (!liedyn::ok(liedyn::rigid_body_inertia(0.716, J, inertia)) ||
-      !liedyn::ok(liedyn::UniformGravity<G>::make(0.716, Eigen::Vector3d::Zero(), gravity)) ||
-      !liedyn::ok(liedyn::InputMatrix<G, 6>::make(Eigen::Matrix<S, 6, 6>::Identity(), forces))) {
-    return 1;
-  }
+  if (!probe::make_parts(inertia, gravity, forces)) return 1;
   const Body body(inertia, gravity, forces);
   Body::Input hover;
   hover << 0, 0, 0, 0, 0, -1.02 * 0.716 * 9.80665;  // 2% above hover: climbs

@@ -11,29 +11,23 @@
 #include <cstdio>
 
 #include "liedyn/liedyn.hpp"
+#include "probe_body.hpp"
 
 #ifndef METHOD
 #define METHOD CG4
 #endif
 
 namespace {
-using S = double;
-using G = liedyn::SE3<S>;
-using Body = liedyn::EulerPoincare<G, liedyn::Inertia<G>, liedyn::UniformGravity<G>,
-                                   liedyn::InputMatrix<G, 6>>;
+using probe::Body;
+using probe::G;
+using probe::S;
 }  // namespace
 
 int main(int argc, char**) {
   liedyn::Inertia<G> inertia;
   liedyn::UniformGravity<G> gravity;
   liedyn::InputMatrix<G, 6> forces;
-  // AscTec Hummingbird mass properties (docs/parameters.md).
-  const Eigen::Matrix3d J = Eigen::Vector3d(0.007, 0.007, 0.012).asDiagonal();
-  if (!liedyn::ok(liedyn::rigid_body_inertia(0.716, J, inertia)) ||
-      !liedyn::ok(liedyn::UniformGravity<G>::make(0.716, Eigen::Vector3d::Zero(), gravity)) ||
-      !liedyn::ok(liedyn::InputMatrix<G, 6>::make(Eigen::Matrix<S, 6, 6>::Identity(), forces))) {
-    return 1;
-  }
+  if (!probe::make_parts(inertia, gravity, forces)) return 1;
   const Body body(inertia, gravity, forces);
   Body::Input u;
   u << 1e-4, -2e-4, 5e-5, 0.05, -0.03, -1.02 * 0.716 * 9.81;
