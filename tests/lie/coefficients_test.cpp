@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -156,8 +157,17 @@ LD relative_error_at(Fn f, Scalar t2) {
   return relative_error_scalar(value, reference(f, reference_argument(t2)));
 }
 
+// Points of each sweep of the grid below: 2^14 by default; LIEDYN_COEFFICIENT_GRID=<n> in the
+// environment runs a denser grid (docs/lie-errors.md#coefficient-functions prints both).
+int sweep_points() {
+  const char* env = std::getenv("LIEDYN_COEFFICIENT_GRID");
+  const long n = env != nullptr ? std::strtol(env, nullptr, 10) : 0;
+  return n >= 2 && n <= (1L << 24) ? static_cast<int>(n) : (1 << 14);
+}
+
 // The t2 grid: every edge angle of support/samples.hpp, both sides of every switch exactly
-// (in t2), and a sweep (400 log-spaced angles in [1e-14, 0.1], 400 linear ones in [0.1, pi]).
+// (in t2), and two sweeps of sweep_points() angles each (log-spaced in [1e-14, 0.1], linear in
+// [0.1, pi]).
 template <typename Scalar>
 std::vector<Scalar> t2_grid() {
   std::vector<Scalar> out;
@@ -168,10 +178,11 @@ std::vector<Scalar> t2_grid() {
     out.push_back(s);
     out.push_back(std::nextafter(s, Scalar(10)));
   }
-  for (int i = 0; i < 400; ++i) {
-    const double t = std::pow(10.0, -14.0 + 13.0 * i / 399.0);
+  const int n = sweep_points();
+  for (int i = 0; i < n; ++i) {
+    const double t = std::pow(10.0, -14.0 + 13.0 * i / (n - 1.0));
     out.push_back(static_cast<Scalar>(t * t));
-    const double u = 0.1 + (3.141592653589793 - 0.1) * i / 399.0;
+    const double u = 0.1 + (3.141592653589793 - 0.1) * i / (n - 1.0);
     const Scalar tu = static_cast<Scalar>(u);
     out.push_back(tu * tu);
   }
@@ -205,8 +216,8 @@ TYPED_TEST(CoefficientsTest, SwitchTableMatchesIntegratorsReference) {
        kF ? 0.971436 : 1.09859},
       {"D", SeriesSwitch<S, FnD>::kTerms, SeriesSwitch<S, FnD>::kAngle, kF ? 5 : 10,
        kF ? 1.34096 : 1.06245},
-      {"Q2", SeriesSwitch<S, FnQ2>::kTerms, SeriesSwitch<S, FnQ2>::kAngle, kF ? 5 : 8,
-       kF ? 1.83506 : 1.21485},
+      {"Q2", SeriesSwitch<S, FnQ2>::kTerms, SeriesSwitch<S, FnQ2>::kAngle, kF ? 5 : 9,
+       kF ? 1.83506 : 1.67173},
       {"Q3", SeriesSwitch<S, FnQ3>::kTerms, SeriesSwitch<S, FnQ3>::kAngle, kF ? 6 : 10,
        kF ? 2.46561 : 2.09327},
   };
@@ -299,7 +310,7 @@ TYPED_TEST(CoefficientsTest, FunctionsMatchLongDoubleReference) {
   using S = TypeParam;
   const LD tol = static_cast<LD>(Tol<S>::kCoefficient) + ref::reference_error();
   const std::vector<S> grid = t2_grid<S>();
-  ASSERT_GT(grid.size(), 800u);
+  ASSERT_GT(grid.size(), 2u * static_cast<std::size_t>(sweep_points()));
   for (Fn f : kAllFns) {
     LD worst = 0.0L;
     S worst_t2 = S(0);
@@ -314,10 +325,11 @@ TYPED_TEST(CoefficientsTest, FunctionsMatchLongDoubleReference) {
         worst_t2 = grid[i];
       }
     }
-    std::printf("[coefficients] %-6s %-2s worst relative error %.2e = %5.2f eps at t = %.6g\n",
-                std::is_same_v<S, float> ? "float" : "double", fn_name(f),
-                static_cast<double>(worst), static_cast<double>(worst) / Tol<S>::kEps,
-                std::sqrt(static_cast<double>(worst_t2)));
+    std::printf(
+        "[coefficients] %-6s %-2s worst relative error %.2e = %5.2f eps at t = %.6g (%zu angles)\n",
+        std::is_same_v<S, float> ? "float" : "double", fn_name(f), static_cast<double>(worst),
+        static_cast<double>(worst) / Tol<S>::kEps, std::sqrt(static_cast<double>(worst_t2)),
+        grid.size());
   }
 }
 

@@ -44,6 +44,10 @@ constexpr double factorial(int n) {
 }
 constexpr double alternating(int k) { return (k % 2 == 0) ? 1.0 : -1.0; }
 
+// kRoundingK, kRoundingM: the closed form's rounding error is modelled as at most K eps / t^m;
+// K is its measured maximum of (relative error / eps) t^m over 3e6 log-uniform angles in
+// [1e-3, 3] against long double, rounded up (docs/integrators.md#series-thresholds). It sets N:
+// an underestimated K puts the switch where the closed form already loses more than 16 eps.
 struct FnA {  // sin t / t = sum (-1)^k t^2k / (2k+1)!
   static constexpr double coefficient(int k) { return alternating(k) / factorial(2 * k + 1); }
   static constexpr double kRoundingK = 1.0;
@@ -52,7 +56,7 @@ struct FnA {  // sin t / t = sum (-1)^k t^2k / (2k+1)!
 };
 struct FnB {  // (1 - cos t)/t^2 = sum (-1)^k t^2k / (2k+2)!
   static constexpr double coefficient(int k) { return alternating(k) / factorial(2 * k + 2); }
-  static constexpr double kRoundingK = 2.0;
+  static constexpr double kRoundingK = 3.0;
   static constexpr int kRoundingM = 0;
   static constexpr int kMaxTerms = 10;
 };
@@ -71,7 +75,7 @@ struct FnD {  // 1/t^2 - (1+cos t)/(2 t sin t) = sum |B_{2k+2}| / (2k+2)! t^2k
                                        174611.0 / 330.0,   854513.0 / 138.0, 236364091.0 / 2730.0};
     return kBernoulli[k] / factorial(2 * k + 2);
   }
-  static constexpr double kRoundingK = 16.0;
+  static constexpr double kRoundingK = 17.0;
   static constexpr int kRoundingM = 2;
   static constexpr int kMaxTerms = 11;
 };
@@ -87,7 +91,7 @@ struct FnL {  // asin(s)/s = sum (2k)! / (4^k (k!)^2 (2k+1)) s^2k
 };
 struct FnQ2 {  // (t^2 + 2 cos t - 2)/(2 t^4) = sum (-1)^k t^2k / (2k+4)!
   static constexpr double coefficient(int k) { return alternating(k) / factorial(2 * k + 4); }
-  static constexpr double kRoundingK = 20.0;
+  static constexpr double kRoundingK = 27.0;
   static constexpr int kRoundingM = 2;
   static constexpr int kMaxTerms = 11;
 };
@@ -95,7 +99,7 @@ struct FnQ3 {  // (2t - 3 sin t + t cos t)/(2 t^5) = sum (-1)^k (k+1) t^2k / (2k
   static constexpr double coefficient(int k) {
     return alternating(k) * static_cast<double>(k + 1) / factorial(2 * k + 5);
   }
-  static constexpr double kRoundingK = 180.0;
+  static constexpr double kRoundingK = 220.0;
   static constexpr int kRoundingM = 4;
   static constexpr int kMaxTerms = 11;
 };
