@@ -79,12 +79,13 @@ set(liedyn_test_folders "")
 foreach(source IN LISTS liedyn_test_sources)
   string(REGEX REPLACE "\\.cpp$" "" name "${source}")
   string(REPLACE "/" "_" name "${name}")
-  # *_long_test executables are always built (so they cannot rot) but run only on request, one
-  # ctest entry per TEST() so that `ctest -j` runs them side by side.
+  # *_long_test executables are built and registered with LIEDYN_LONG_TESTS=ON only (CI's long
+  # step builds and runs them, so they cannot rot; the README's test command does not pay for
+  # them), one ctest entry per TEST() so that `ctest -j` runs them side by side.
   if(source MATCHES "_long_test\\.cpp$")
-    add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options liedyn_test_support)
     if(LIEDYN_LONG_TESTS)
+      add_executable(${name} ${source})
+      target_link_libraries(${name} PRIVATE liedyn::liedyn GTest::gtest_main liedyn_test_options liedyn_test_support)
       gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_PREFIX "${name}." TEST_LIST long_tests)
       set_tests_properties(${long_tests} PROPERTIES LABELS long TIMEOUT 1800)
     endif()

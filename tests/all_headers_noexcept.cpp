@@ -1,8 +1,12 @@
 // tests/all_headers_noexcept.cpp: every liedyn header, compiled as flight code is compiled:
 // -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC, asserts on (docs/style.md#allocation-tests,
 // tests/CMakeLists.txt). Explicit instantiations compile every member of every class template for
-// float and double; add the templates of each new header below. main() runs a small computation, so
-// a heap allocation on its path aborts the ctest run through Eigen's EIGEN_NO_MALLOC assert.
+// double; add the templates of each new header below. The float instantiation of the same list is
+// tests/embedded/all_headers_arm.cpp, compiled for the Cortex-M7 with -Wdouble-promotion -Werror
+// (CI's arm step): compiling it here too doubled this TU's cost (94 s of CPU) for no new check, as
+// every float path is also compiled by the unit tests. main() runs a small computation in float and
+// double, so a heap allocation on its path aborts the ctest run through Eigen's EIGEN_NO_MALLOC
+// assert.
 #include "liedyn/liedyn.hpp"
 
 #ifndef EIGEN_NO_MALLOC
@@ -15,7 +19,7 @@
 #error "build all_headers_noexcept with -fno-rtti"
 #endif
 
-// --- explicit instantiations: every class template of every layer, for float and double -------
+// --- explicit instantiations: every class template of every layer, for double -----------------
 // (tests/embedded/all_headers_arm.cpp does the same for float on the Cortex-M7 target.)
 namespace liedyn {
 namespace noexcept_check {
@@ -96,7 +100,6 @@ using HeavyTop = EulerPoincare<SO3<S>, Inertia<SO3<S>>, UniformGravity<SO3<S>>, 
       const liedyn::TrajectoryPoint<S>&, const liedyn::GeometricGains<S>&,                     \
       const liedyn::GeometricControllerParams<S>&, liedyn::GeometricControlOutput<S>&) noexcept;
 
-LIEDYN_INSTANTIATE_ALL(float)
 LIEDYN_INSTANTIATE_ALL(double)
 #undef LIEDYN_INSTANTIATE_ALL
 

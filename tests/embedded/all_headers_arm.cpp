@@ -37,6 +37,10 @@ template struct StateSpace<SE3<float>, 10>;
 // mechanics/
 template class Inertia<SO3<float>>;
 template class Inertia<SE3<float>>;
+template class CentroidalInertia<float>;
+template class CentroidalInertia<float, InertiaForm::kDiagonal>;
+template class UniformGravity<SE3<float>, ForcePoint::kOrigin>;
+template struct MechanicalLayout<SE3<float>, 4>;
 template class ConstantForcePotential<SE3<float>>;
 template class ConstantForcePotential<SO3<float>>;
 template class UniformGravity<SE3<float>>;
@@ -67,6 +71,21 @@ template class Quadrotor<float, Actuation::kRotorThrust>;
 template class Mixer<float, 4>;
 template class Airship<float>;
 template struct FigureEight<float>;
+template struct Px4ThrustModel<float>;
+template struct CrazyflieVoltageMap<float>;
+template struct ForsterPwmMap<float>;
+// core/random, sensors/, turbulence, ground
+template class RandomStream<float>;
+template class SampleClock<float>;
+template class Imu<float>;
+template class Barometer<float>;
+template class Magnetometer<float>;
+template class Gps<float>;
+// DrydenWind<float> is left out: its make() computes the exact discretisation in double by
+// design (expm1 and the variance moments, once, before any step; its step is float), which the
+// double-routine check below would flag. Its float instantiation is compiled by the unit tests.
+template class DiscreteGust<float>;
+template class GroundContact<Quadrotor<float>, 4>;
 template class CG4<Quadrotor<float>>;
 template class RK4<Quadrotor<float>>;
 template class CG4<Airship<float>>;
