@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cmake/ci_arm.sh: the bare-metal build check of issue 7 (docs/embedded.md, "Cortex-M7").
+# cmake/ci_arm.sh: the bare-metal build check (docs/embedded.md, "Cortex-M7").
 # Builds tests/embedded for an ARM Cortex-M7 with a single-precision FPU
 # (-mcpu=cortex-m7 -mfpu=fpv5-sp-d16 -mfloat-abi=hard -mthumb, cmake/arm-none-eabi.cmake) with
 # Debian's gcc-arm-none-eabi and newlib, in float, -Os -fno-exceptions -fno-rtti, EIGEN_NO_MALLOC,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cmake/ci_long.sh: the long runs of issue 7 (tests/robustness/*_long_test.cpp, label `long`):
+# cmake/ci_long.sh: the long runs (tests/robustness/*_long_test.cpp, label `long`):
 # a Release build with -DLIEDYN_LONG_TESTS=ON, only the long-test executables, then
 # `ctest -L long`. Figures and times are printed by the tests (docs/embedded.md, "Long runs").
 #   bash cmake/ci_long.sh              build dir build/embedded/long

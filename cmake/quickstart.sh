@@ -1,7 +1,7 @@
 #!/bin/sh
 # The README's quick start, on Debian or Ubuntu:
 #   sh cmake/quickstart.sh example   build and run the flagship example (needs Eigen)
-#   sh cmake/quickstart.sh test      build everything and run the tests (Eigen and GoogleTest)
+#   sh cmake/quickstart.sh test      build the tests and run them (Eigen and GoogleTest)
 # Installs only the Debian packages that are missing (sudo when not root), then uses the
 # CMake presets in CMakePresets.json; the build tree is build/release.
 set -eu

@@ -12,7 +12,7 @@
 //   [Pre01] T. Prestero, "Verification of a six-degree of freedom simulation model for the
 //           REMUS autonomous underwater vehicle", MSc thesis, MIT/WHOI, 2001. The thesis itself
 //           was not reachable; its tables are read in public transcriptions of its remus.m
-//           (tables A.3-C.10, stored file id 39865665277), ArizaWilmerUTAS/Path-Following
+//           (tables A.3-C.10), ArizaWilmerUTAS/Path-Following
 //           REMUS.m, and Hall & Anstee, DSTO-TR-2576 (Sgarioto's coefficient file).
 //   [Fos21] T. I. Fossen, "Handbook of Marine Craft Hydrodynamics and Motion Control", 2nd ed.,
 //           Wiley 2021: C(nu) from M (Thm 3.2), restoring g(eta), and the low-speed linear

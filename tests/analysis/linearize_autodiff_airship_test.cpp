@@ -48,7 +48,7 @@ using airship_test::Ship;
 using Mat14 = Eigen::Matrix<double, 14, 14>;
 using Mat14x4 = Eigen::Matrix<double, 14, 4>;
 
-constexpr double kShipRelTol = 1e-7;  // the AD-vs-FD bound, relative to max |entry|
+constexpr double kShipRelTol = 1e-7;  // the AD-vs-FD bound, relative to max |entry|
 
 /// du = (elevator, rudder, thrust, tilt) added to u0, at any scalar (FD: double; AD: the AD
 /// scalar, with u0 at double).
@@ -147,7 +147,7 @@ Linearisations both(const Variant& c, const Ship::State& y, const Ship::Input& u
   return l;
 }
 
-/// both(), then a row and the bound on A and B.
+/// both(), then a row and the AD-vs-FD bound on A and B.
 void check(const Variant& c, const Ship::State& y, const Ship::Input& u, const char* point) {
   const Linearisations l = both(c, y, u, LinearizeOptions<double>().step);
   const double eA = ship_relative(l.A_ad, l.A_fd), eB = ship_relative(l.B_ad, l.B_fd);
@@ -293,7 +293,7 @@ TEST(LinearizeAutodiffAirshipTest, PitchPendulumEigenvaluesMatchTheory) {
         "[ pendulum/ad ] %-16s period %.4f s from the eigenvalues, %.4f s from the formula "
         "(omega %.6f vs %.6f rad/s, relative %.1e); oscillatory modes max |Re| %.1e\n",
         name_of(v), 2 * kPi / best, 2 * kPi / w, best, w, std::fabs(best / w - 1.0), max_real);
-    EXPECT_NEAR(best / w, 1.0, 0.005);  // the 0.5 %
+    EXPECT_NEAR(best / w, 1.0, 0.005);  // the required 0.5 %
     EXPECT_NEAR(best / w, 1.0, 1e-9);   // far inside it: AD and the eigen-solver round only
     EXPECT_LT(max_real, 1e-6);          // ideal fluid: undamped (docs/theory.md)
   }

@@ -27,7 +27,7 @@ namespace {
 template <typename S>
 using Quad = Quadrotor<S>;
 
-constexpr double kRelTol = 1e-7;  // the AD-vs-FD bound, relative to max |entry|
+constexpr double kRelTol = 1e-7;  // the AD-vs-FD bound, relative to max |entry|
 
 /// The Hummingbird with some body drag (so the drag's derivatives are exercised too).
 template <typename S>
@@ -142,6 +142,45 @@ TEST(LinearizeAutodiffTest, QuadrotorMovingPointMatchesFiniteDifferences) {
   y.g.R = y.g.R * SO3<double>::exp(Eigen::Vector3d(0.0, -0.2, 0.0));
   y.x.segment<3>(3) = Eigen::Vector3d(5.0, 0.0, 1.0);
   check_quad(q, y, u, "pitched, 5 m/s");
+}
+
+// With the Hummingbird's own motor time constants (tau_up 0.0125 s, tau_down 0.025 s) a trim sits
+// on the motor model's kink: autodiff takes the spin-down branch (-1/tau_down = -40 on each
+// motor's diagonal of A, +40 in B), the central difference the mean of both sides (-60, +60);
+// the rows fed by the motor rates (the rotors' reaction torque: yaw) differ with them
+// (docs/control-design.md, "Where AD and FD differ").
+TEST(LinearizeAutodiffTest, MotorKinkAutodiffTakesTheSpinDownSide) {
+  const QuadrotorParams<double> p = hummingbird<double>();
+  const double tau_up = p.actuator.tau_up, tau_down = p.actuator.tau_down;
+  ASSERT_NE(tau_up, tau_down);
+  const auto build = [](auto& out) {
+    using Sys = std::decay_t<decltype(out)>;
+    return Sys::make(hummingbird<typename Sys::Scalar>(), out);
+  };
+  Quad<double> q;
+  ASSERT_EQ(Quad<double>::make(p, q), Status::kOk);
+  Quad<double>::State y;
+  Eigen::Vector4d u;
+  ASSERT_EQ(q.hover_trim(Eigen::Vector3d(0.0, 0.0, -5.0), 0.0, y, u), Status::kOk);
+  Eigen::Matrix<double, 16, 16> A_ad, A_fd;
+  Eigen::Matrix<double, 16, 4> B_ad, B_fd;
+  ASSERT_EQ(linearize_autodiff<Quad>(build, y, u, 0.0, A_ad, B_ad), Status::kOk);
+  ASSERT_EQ(linearize(q, y, u, 0.0, A_fd, B_fd), Status::kOk);
+  const double mean = 0.5 * (1.0 / tau_up + 1.0 / tau_down);
+  for (int i = 0; i < 4; ++i) {
+    const int m = 12 + i;  // the motor block of the tangent (delta_g, xi, W)
+    EXPECT_NEAR(A_ad(m, m), -1.0 / tau_down, 1e-9) << "motor " << i;
+    EXPECT_NEAR(B_ad(m, i), 1.0 / tau_down, 1e-9) << "motor " << i;
+    EXPECT_NEAR(A_fd(m, m), -mean, 1e-6) << "motor " << i;
+    EXPECT_NEAR(B_fd(m, i), mean, 1e-6) << "motor " << i;
+  }
+  // Outside the motor rows: what the kink changes through the motor rates.
+  const double other_A = (A_ad - A_fd).topRows<12>().cwiseAbs().maxCoeff();
+  const double other_B = (B_ad - B_fd).topRows<12>().cwiseAbs().maxCoeff();
+  std::printf("[ jacobian ] hummingbird kink: motor diagonal AD %.4g FD %.4g, B AD %.4g FD %.4g; "
+              "largest other difference A %.3e, B %.3e\n",
+              A_ad(12, 12), A_fd(12, 12), B_ad(12, 0), B_fd(12, 0), other_A, other_B);
+  EXPECT_GT(other_A, 1e-6);  // the yaw row sees the kink (its size is printed for the docs)
 }
 
 TEST(LinearizeAutodiffTest, BadInputsReturnStatusAndLeaveOutputs) {

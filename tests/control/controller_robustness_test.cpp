@@ -156,7 +156,7 @@ TYPED_TEST(ControllerRobustness, PositionAndVelocityErrorsAreBounded) {
             Tol<S>::kIdentity);
 }
 
-// The float trap: a set point 800 m due north, yaw 0. Without the bound b3d lies within
+// A float trap found by an adversarial probe: a set point 800 m due north, yaw 0. Without the bound b3d lies within
 // sqrt(eps) of b1d (kNearSingular); with it the tilt is that of a 0.2 m error.
 TEST(ControllerRobustnessFloat, FarSetPointNorthIsFlownWithTheBound) {
   using S = float;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <type_traits>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,15 @@ TEST(Status, EveryEnumeratorHasItsOwnNonEmptyMessage) {
     EXPECT_STRNE(m, unknown);  // every enumerator has a case of its own
     for (std::size_t j = 0; j < i; ++j) EXPECT_STRNE(m, message(kAll[j]));
   }
+}
+
+// kDiverged says what happened in a step, not only "did not converge" (a user reading it after an
+// integrator blew up must learn that the step gave a non-finite state).
+TEST(Status, DivergedMessageNamesTheStepAndTheSolver) {
+  const std::string m = message(Status::kDiverged);
+  EXPECT_NE(m.find("a step gave a non-finite state"), std::string::npos) << m;
+  EXPECT_NE(m.find("step too large"), std::string::npos) << m;
+  EXPECT_NE(m.find("did not converge"), std::string::npos) << m;
 }
 
 TEST(Status, OutOfRangeValueHasAFallbackMessage) {

@@ -128,7 +128,7 @@ TYPED_TEST(ToleranceTest, TestTolerancesAreScaledFromEpsilon) {
   const double h = std::cbrt(std::numeric_limits<double>::epsilon());
   EXPECT_NEAR(T::kFdStep / h, 1.0, 1e-12);
   EXPECT_NEAR(T::kFiniteDifference / std::max(32.0 * h * h, 64.0 * eps), 1.0, 1e-12);
-  EXPECT_LE(T::kIdentity, T::kIssueBound);  // identities held to the issue's bound or better
+  EXPECT_LE(T::kIdentity, T::kIssueBound);  // identities held to the accuracy target or better
   EXPECT_LT(T::kSwitchJump, T::kCoefficient);
   EXPECT_GT(T::kFdMustMiss, T::kFiniteDifference);
 }

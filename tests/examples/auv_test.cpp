@@ -9,7 +9,7 @@
 //     by step along a trajectory);
 //   * the depth-and-heading autopilot settles a 10 m depth step and a 90-degree heading step;
 //   * float agrees with double, bad parameters give a Status, a step does not allocate.
-// Every tolerance derives from Tolerance<Scalar> or is the stated requirement.
+// Every tolerance derives from Tolerance<Scalar> or is a stated requirement of the example (docs/tutorial-auv.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -58,7 +58,7 @@ TEST(LqrHoverExampleTest, LqrSettlesFromThirtyDegreeRollFasterThanGeometric) {
   ASSERT_EQ(f.samples.size(), static_cast<std::size_t>(lqr_hover::kSteps + 1));
   EXPECT_NEAR(f.samples.front().attitude_lqr(0), lqr_hover::kRollDeg, 1e-9);
   EXPECT_NEAR(f.samples.front().attitude_geo(0), lqr_hover::kRollDeg, 1e-9);
-  // The requirement and the documented comparison (docs/control-design.md).
+  // The requirement and the documented comparison (docs/control-design.md).
   EXPECT_GT(l.settling, 0.0);
   EXPECT_LE(l.settling, 1.2);
   EXPECT_LT(l.overshoot, 25.0);

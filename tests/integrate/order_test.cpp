@@ -162,6 +162,31 @@ TEST_F(OrderTest, RK4RefusesItsOwnDriftAtCoarseSteps) {
   }
 }
 
+// The figures of "RK4's drift and the entry check" in docs/integrators.md: at
+// h = 0.1 on the heavy top, max |R^T R - I| is 8.1e-7 after 3 unprojected steps and 1.05e-6
+// after 4, beyond kOnGroup (9.5e-7), so RK4's 5th step is the one refused.
+TEST_F(OrderTest, RK4DriftAtTenthOfASecondIsRefusedAtTheFifthStep) {
+  const auto top = test::make_heavy_top<double>();
+  using TopD = test::HeavyTop<double>;
+  const double dt = 0.1;
+  TopD::State y = test::heavy_top_start<double>(), z = y;
+  double drift[5] = {};
+  int refused_at = -1;
+  for (int i = 0; i < 5; ++i) {
+    const Status st = RK4<TopD>::step(top, y, NoInput{}, i * dt, dt, y);
+    ASSERT_EQ(test::RK4Unprojected<TopD>::step(top, z, NoInput{}, i * dt, dt, z), Status::kOk);
+    drift[i] = (z.g.transpose() * z.g - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (!ok(st) && refused_at < 0) refused_at = i + 1;
+  }
+  std::printf("[ drift ] RK4 h = 0.1 heavy top: max |R^T R - I| after 3 steps %.3g, after 4 "
+              "%.3g; refused at step %d\n", drift[2], drift[3], refused_at);
+  EXPECT_NEAR(drift[2], 8.1e-7, 0.05e-7);
+  EXPECT_NEAR(drift[3], 1.05e-6, 0.005e-6);
+  EXPECT_LT(drift[2], Tolerance<double>::kOnGroup);
+  EXPECT_GT(drift[3], Tolerance<double>::kOnGroup);
+  EXPECT_EQ(refused_at, 5);
+}
+
 // negative control (docs/integrators.md#product-order-for-body-frame-kinematics)
 TEST_F(OrderTest, ReversedProductsDropToOrderTwo) {
   for (const Problem p : {Problem::kHeavyTop, Problem::kSe3Body}) {

@@ -21,7 +21,7 @@
 namespace liedyn {
 namespace {
 
-constexpr double kOrderTol = 1e-15;  // the bound on the order-condition residuals
+constexpr double kOrderTol = 1e-15;  // the bound on the order-condition residuals
 
 // The underlying RK method of a table, as the engine computes it.
 template <int S>

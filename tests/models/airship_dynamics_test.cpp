@@ -62,7 +62,7 @@ TEST(AirshipDynamicsTest, PitchPendulumInTheLinearisation) {
         "%.4f), oscillatory modes max |Re| = %.1e\n",
         preset.name, best, w, 2 * kPi / best, 2 * kPi / w, max_real);
     EXPECT_NEAR(best / w, 1.0, 0.005);
-    EXPECT_NEAR(best / w, 1.0, 1e-6);  // far inside the 0.5 %: FD error only
+    EXPECT_NEAR(best / w, 1.0, 1e-6);  // far inside the required 0.5 %: FD error only
     EXPECT_LT(max_real, 1e-6);  // ideal fluid: the oscillations are undamped (docs/theory.md)
   }
 }

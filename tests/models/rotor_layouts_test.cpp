@@ -219,7 +219,7 @@ TEST(RotorLayoutsCrazyflie, ForceTorqueDistributionFliesInFlu) {
   ASSERT_EQ((match_layout<double, 4>(kCrazyflieQuadX, vehicle, order)), Status::kOk);
   EXPECT_EQ(order.liedyn_of_motor, (std::array<int, 4>{{0, 3, 1, 2}}));
   EXPECT_EQ((axes_right<4>(vehicle, order, mix, BodyFrame::kFLU)), 3);
-  // The failure: M1..M4 fed as liedyn's rotors 0..3.
+  // The failure a user hits: firmware motors M1..M4 fed as liedyn's rotors 0..3.
   EXPECT_LT((axes_right<4>(vehicle, order, mix, BodyFrame::kFLU, false)), 3);
   // The same with liedyn's mixer in firmware order (FRD moments).
   EXPECT_EQ((axes_right<4>(vehicle, order, liedyn_mixer_in_firmware_order<4>(kCrazyflieQuadX), BodyFrame::kFRD)), 3);
