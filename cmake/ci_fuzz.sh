@@ -46,6 +46,7 @@ start=$SECONDS
 echo "ci_fuzz: built in $((SECONDS - start)) s"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export LIEDYN_FUZZ_STATS=1  # the harness prints its executions per target at exit
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 
 # 1) every seed, once (regression inputs live there too).
@@ -62,5 +63,5 @@ if [ $rc -ne 0 ]; then
     "$BUILD_DIR"/timeout-* "$BUILD_DIR"/oom-* 2>/dev/null || true
   exit 1
 fi
-grep -E "^#[0-9]+ +(INITED|DONE)|^stat::" "$BUILD_DIR/fuzz.log" || true
+grep -E "^#[0-9]+ +(INITED|DONE)|^stat::|executions per target" "$BUILD_DIR/fuzz.log" || true
 echo "ci_fuzz: fuzzed for $((SECONDS - start)) s with no finding"

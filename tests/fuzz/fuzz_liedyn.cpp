@@ -2,8 +2,11 @@
 // Arbitrary bytes become scalars, states, parameters, inputs and step sizes, in float and double,
 // and are handed to: the groups' exp/log/Jacobians (SO3, SE3), the checked builders of the
 // mechanics (Inertia, gravity, buoyancy, input matrix) and EulerPoincare::acceleration, every
-// integrator's step (held input and sampled input signal), and the quadrotor (Quadrotor::make from
-// perturbed parameters, the mixer, the geometric controller, a CG4 step with any command). The
+// integrator's step (held input and sampled input signal), the quadrotor (Quadrotor::make from
+// perturbed parameters, the mixer, the geometric controller, a CG4 step with any command), its
+// hover trim, the trajectories, the added-mass builders, the thrust-level quadrotor, the airship
+// (make from perturbed parameters, RK4 and CG4 steps), a closed loop in FixedStep with a
+// state-feedback law, and linearize. The
 // harness itself asserts the contract of docs/design.md#errors and traps (__builtin_trap) on a
 // violation:
 //   * a builder or a step that returns kOk wrote only finite numbers;
@@ -24,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <type_traits>
@@ -32,6 +36,7 @@
 #include <Eigen/LU>
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include "liedyn/analysis/linearize.hpp"
 #include "liedyn/control/geometric_controller.hpp"
 #include "liedyn/control/mixer.hpp"
 #include "liedyn/control/trajectory.hpp"
@@ -40,6 +45,7 @@
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/integrate/commutator_free.hpp"
 #include "liedyn/integrate/crouch_grossman.hpp"
+#include "liedyn/integrate/fixed_step.hpp"
 #include "liedyn/integrate/rk4.hpp"
 #include "liedyn/integrate/rkmk.hpp"
 #include "liedyn/lie/se3.hpp"
@@ -51,6 +57,9 @@
 #include "liedyn/mechanics/gravity.hpp"
 #include "liedyn/mechanics/inertia.hpp"
 #include "liedyn/mechanics/potential.hpp"
+#include "liedyn/models/added_mass.hpp"
+#include "liedyn/models/airship.hpp"
+#include "liedyn/models/airship_presets.hpp"
 #include "liedyn/models/quadrotor.hpp"
 #include "liedyn/models/quadrotor_presets.hpp"
 
@@ -548,12 +557,291 @@ void fuzz_quadrotor(Decoder<S>& d) {
   static_cast<void>(V3::Zero());
 }
 
+// ---- target: hover trim ------------------------------------------------------------------------
+
+// Quadrotor::hover_trim at a fuzzed position and yaw: kOk gives a finite state on the group and a
+// finite input; a failure leaves both untouched; a non-finite argument is never kOk; valid data
+// (|p| <= 1e3 m, |psi| <= 100 rad) always trims.
+template <typename S>
+void fuzz_hover_trim(Decoder<S>& d) {
+  using Quad = liedyn::Quadrotor<S>;
+  Quad q;
+  if (!liedyn::ok(Quad::make(liedyn::crazyflie2<S>(), q))) return;
+  const Eigen::Matrix<S, 3, 1> p = d.template vec<3>(S(1000));
+  const S psi = d.any(S(100));
+  typename Quad::State y;
+  typename Quad::Input u;
+  fill_sentinel(y);
+  fill_sentinel(u);
+  const typename Quad::State y_before = y;
+  const typename Quad::Input u_before = u;
+  const Status st = q.hover_trim(p, psi, y, u);
+  if (liedyn::ok(st)) {
+    FUZZ_CHECK(y.g.p.allFinite() && y.x.allFinite() && u.allFinite() && !far_off_rotation(y.g.R));
+  } else {
+    FUZZ_CHECK(same_bytes(y, y_before) && same_bytes(u, u_before));
+  }
+  if (!p.allFinite() || !finite_scalar(psi)) FUZZ_CHECK(!liedyn::ok(st));
+  if (d.valid()) FUZZ_CHECK(liedyn::ok(st));
+}
+
+// ---- target: trajectories ----------------------------------------------------------------------
+
+template <typename S>
+bool point_finite(const liedyn::TrajectoryPoint<S>& r) {
+  return r.position.allFinite() && r.velocity.allFinite() && r.acceleration.allFinite() &&
+         r.jerk.allFinite() && r.snap.allFinite() && r.b1.allFinite() && r.b1_dot.allFinite() &&
+         r.b1_ddot.allFinite();
+}
+
+// evaluate(): kOk gives a finite point, a failure leaves `out` untouched, invalid parameters or a
+// non-finite t are never kOk, and operator() then returns the all-NaN point.
+template <typename Trajectory, typename S>
+void check_trajectory(const Trajectory& traj, S t, bool valid) {
+  liedyn::TrajectoryPoint<S> out;
+  fill_sentinel(out);
+  const liedyn::TrajectoryPoint<S> before = out;
+  const Status st = traj.evaluate(t, out);
+  if (liedyn::ok(st)) {
+    FUZZ_CHECK(point_finite(out));
+  } else {
+    FUZZ_CHECK(same_bytes(out, before));
+  }
+  if (!liedyn::ok(traj.validate()) || !finite_scalar(t)) {
+    FUZZ_CHECK(!liedyn::ok(st));
+    FUZZ_CHECK(traj(t).position.array().isNaN().all());
+  }
+  if (valid) FUZZ_CHECK(liedyn::ok(st));
+}
+
+template <typename S>
+void fuzz_trajectories(Decoder<S>& d) {
+  liedyn::FigureEight<S> f;
+  f.center = d.template vec<3>(S(100));
+  f.a_x = d.any(S(10));
+  f.a_y = d.any(S(10));
+  f.omega = d.any(S(5));
+  f.t0 = d.any(S(10));
+  f.ramp_duration = d.valid() ? d.positive(S(0.1), S(10)) : d.any(S(10));
+  f.yaw = d.any(S(10));
+  liedyn::SmoothTransfer<S> m;
+  m.start = d.template vec<3>(S(100));
+  m.end = d.template vec<3>(S(100));
+  m.t0 = d.any(S(10));
+  m.duration = d.valid() ? d.positive(S(0.1), S(100)) : d.any(S(10));
+  m.yaw = d.any(S(10));
+  const S t = d.any(S(100));
+  check_trajectory(f, t, d.valid());
+  check_trajectory(m, t, d.valid());
+}
+
+// ---- target: added mass ------------------------------------------------------------------------
+
+// lamb_coefficients and spheroid_added_mass: kOk gives finite coefficients (k1, k2, k' in [0, 1])
+// and a finite I_A, a failure leaves the output untouched; valid data (fineness 1 to 1e6, any
+// physical size and density) always succeed, however slender the hull.
+template <typename S>
+void fuzz_added_mass(Decoder<S>& d) {
+  const S fineness = d.valid() ? d.positive(S(1), S(1e6)) : d.any(S(100));
+  liedyn::LambCoefficients<S> k;
+  fill_sentinel(k);
+  const liedyn::LambCoefficients<S> k_before = k;
+  const Status sk = liedyn::lamb_coefficients(fineness, k);
+  if (liedyn::ok(sk)) {
+    for (const S c : {k.k1, k.k2, k.k_prime}) FUZZ_CHECK(finite_scalar(c) && c >= S(0) && c <= S(1));
+  } else {
+    FUZZ_CHECK(same_bytes(k, k_before));
+  }
+  if (!finite_scalar(fineness)) FUZZ_CHECK(!liedyn::ok(sk));
+  if (d.valid()) FUZZ_CHECK(liedyn::ok(sk));
+
+  const S rho = d.valid() ? d.positive(S(0.01), S(2000)) : d.any(S(10));
+  const S length = d.valid() ? d.positive(S(0.01), S(1000)) : d.any(S(10));
+  const S diameter = d.valid() ? length / d.positive(S(1), S(1e4)) : d.any(S(10));
+  const S volume = d.valid() ? liedyn::spheroid_volume(length, diameter) : d.any(S(10));
+  typename liedyn::SE3<S>::Matrix IA;
+  fill_sentinel(IA);
+  const typename liedyn::SE3<S>::Matrix IA_before = IA;
+  const Status sa = liedyn::spheroid_added_mass(rho, length, diameter, volume, IA);
+  if (liedyn::ok(sa)) {
+    FUZZ_CHECK(IA.allFinite());
+  } else {
+    FUZZ_CHECK(same_bytes(IA, IA_before));
+  }
+  if (d.valid()) FUZZ_CHECK(liedyn::ok(sa));
+}
+
+// ---- target: the thrust-level quadrotor ---------------------------------------------------------
+
+// Quadrotor<S, kRotorThrust> (the Lee 2010 vehicle) from perturbed parameters, then a CG4 step
+// with a fuzzed thrust command: the same contract as fuzz_quadrotor's step.
+template <typename S>
+void fuzz_thrust_quadrotor(Decoder<S>& d) {
+  using Quad = liedyn::Quadrotor<S, liedyn::Actuation::kRotorThrust>;
+  auto p = liedyn::lee2010<S>();
+  p.mass = d.valid() ? p.mass * d.positive(S(0.5), S(2)) : d.any(S(10));
+  // Thrust limits: unbounded as in the paper, or a finite range (wild: anything, NaN included).
+  if (d.valid() ? (d.byte() & 1u) != 0 : true) {
+    p.actuator.min = d.valid() ? S(0) : d.any(S(10));
+    p.actuator.max = d.valid() ? d.positive(S(5), S(50)) : d.any(S(100));
+  }
+  Quad q;
+  const Snapshot<Quad> q_before(q);
+  if (!liedyn::ok(Quad::make(p, q))) {
+    FUZZ_CHECK(q_before.same(q));
+    return;
+  }
+  typename Quad::State y;
+  y.g.R = d.rotation();
+  y.g.p = d.template vec<3>(S(10));
+  y.x = d.template vec<Quad::Space::Vector::RowsAtCompileTime>(S(10));
+  const typename Quad::Input u = d.template vec<4>(S(20));
+  typename Quad::State out;
+  fill_sentinel(out);
+  const typename Quad::State sentinel = out;
+  const S h = d.step(S(0.01));
+  const Status st = liedyn::CG4<Quad>::step(q, y, u, S(0), h, out);
+  if (liedyn::ok(st)) {
+    FUZZ_CHECK(out.g.R.allFinite() && out.g.p.allFinite() && out.x.allFinite());
+  } else {
+    FUZZ_CHECK(same_bytes(out, sentinel));
+  }
+  if (!u.allFinite() || !y.x.allFinite() || !y.g.p.allFinite() || far_off_rotation(y.g.R) ||
+      !finite_scalar(h) || !(h > S(0))) {
+    FUZZ_CHECK(!liedyn::ok(st));
+  }
+  if (d.valid()) FUZZ_CHECK(st == Status::kOk || st == Status::kDiverged);
+}
+
+// ---- target: the airship -----------------------------------------------------------------------
+
+// Airship::make from a perturbed MPI-IS blimp (hull, mass, centre of mass), then an RK4 and a CG4
+// step with fuzzed commands: make leaves the airship untouched when it fails, a step that returns
+// kOk wrote a finite state, one that fails leaves `out` untouched, bad data are never kOk.
+template <typename S>
+void fuzz_airship(Decoder<S>& d) {
+  using Ship = liedyn::Airship<S>;
+  auto p = liedyn::mpi_is_blimp<S>();
+  p.hull.length = d.valid() ? p.hull.length * d.positive(S(0.8), S(1.25)) : d.any(S(10));
+  p.hull.diameter = d.valid() ? p.hull.diameter * d.positive(S(0.8), S(1.25)) : d.any(S(10));
+  p.mass.mass = d.valid() ? p.mass.mass * d.positive(S(0.8), S(1.25)) : d.any(S(10));
+  p.mass.center_of_mass = d.valid() ? (d.template vec<3>(S(0.2))).eval() : d.template vec<3>(S(1));
+  Ship ship;
+  const Snapshot<Ship> ship_before(ship);
+  if (!liedyn::ok(Ship::make(p, ship))) {
+    FUZZ_CHECK(ship_before.same(ship));
+    return;
+  }
+  typename Ship::State y;
+  y.g.R = d.rotation();
+  y.g.p = d.template vec<3>(S(100));
+  y.x = d.template vec<8>(S(5));
+  liedyn::AirshipInput<S> u;
+  u.elevator = d.any(S(1));
+  u.rudder = d.any(S(1));
+  u.thrust = d.any(S(10));
+  u.tilt = d.any(S(2));
+  const S h = d.step(S(0.05));
+  const bool bad = !y.x.allFinite() || !y.g.p.allFinite() || far_off_rotation(y.g.R) ||
+                   !finite_scalar(h) || !(h > S(0)) || !finite_scalar(u.elevator) ||
+                   !finite_scalar(u.rudder) || !finite_scalar(u.thrust) || !finite_scalar(u.tilt);
+  typename Ship::State out;
+  fill_sentinel(out);
+  const typename Ship::State sentinel = out;
+  for (int method = 0; method < 2; ++method) {
+    const Status st = method == 0 ? liedyn::RK4<Ship>::step(ship, y, u, S(0), h, out)
+                                  : liedyn::CG4<Ship>::step(ship, y, u, S(0), h, out);
+    if (liedyn::ok(st)) {
+      FUZZ_CHECK(out.g.R.allFinite() && out.g.p.allFinite() && out.x.allFinite());
+    } else {
+      FUZZ_CHECK(same_bytes(out, sentinel));
+    }
+    if (bad) FUZZ_CHECK(!liedyn::ok(st));
+    if (d.valid()) FUZZ_CHECK(st == Status::kOk || st == Status::kDiverged);
+    fill_sentinel(out);
+  }
+}
+
+// ---- target: a closed loop in FixedStep, and linearize ------------------------------------------
+
+// FixedStep<CG4> on the Crazyflie with a state-feedback law (the geometric controller and the
+// mixer, the hover command as fallback) from a fuzzed start: reset() refuses bad data and changes
+// nothing then; run() returns kOk with a finite state on the group, or an error with the loop's
+// state as it was after its last good step.
+template <typename S>
+void fuzz_closed_loop(Decoder<S>& d) {
+  using Quad = liedyn::Quadrotor<S>;
+  const auto p = liedyn::crazyflie2<S>();
+  Quad q;
+  liedyn::Mixer<S, 4> mixer;
+  if (!liedyn::ok(Quad::make(p, q)) || !liedyn::ok(liedyn::make_mixer(p, mixer))) return;
+  typename Quad::State y;
+  typename Quad::Input hover;
+  if (!liedyn::ok(q.hover_trim(Eigen::Matrix<S, 3, 1>::Zero(), S(0), y, hover))) return;
+  y.g.R = d.rotation();
+  y.g.p = d.template vec<3>(S(10));
+  y.x.template head<6>() = d.template vec<6>(S(5));
+  const liedyn::TrajectoryPoint<S> target = liedyn::hold<S>(d.template vec<3>(S(10)), d.any(S(4)));
+  const auto gains = liedyn::lee2010_gains(p.mass);
+  const auto params = liedyn::controller_params(p);
+  const auto law = [&](const typename Quad::State& s, S) noexcept -> typename Quad::Input {
+    liedyn::GeometricControlOutput<S> c;
+    if (!liedyn::ok(liedyn::geometric_control(s, target, gains, params, c))) return hover;
+    typename liedyn::Mixer<S, 4>::Output m;
+    const Status sm = mixer.mix(c.thrust, c.moment, m);
+    return liedyn::ok(sm) || sm == Status::kSaturated ? m.speeds : hover;
+  };
+  liedyn::FixedStep<liedyn::CG4, Quad> loop(q);
+  const S dt = d.step(S(0.01));
+  const Status sr = loop.reset(y, S(0), dt);
+  if (!finite_scalar(dt) || !(dt > S(0)) || !y.x.allFinite() || !y.g.p.allFinite() ||
+      far_off_rotation(y.g.R)) {
+    FUZZ_CHECK(!liedyn::ok(sr));
+  }
+  if (!liedyn::ok(sr)) return;
+  const Status st = loop.run(20, law);
+  const typename Quad::State& z = loop.state();
+  FUZZ_CHECK(z.g.R.allFinite() && z.g.p.allFinite() && z.x.allFinite());
+  if (liedyn::ok(st)) FUZZ_CHECK(!far_off_rotation(z.g.R));
+  if (d.valid()) FUZZ_CHECK(st == Status::kOk || st == Status::kDiverged);
+}
+
+// linearize() of the Crazyflie at a fuzzed state and input: kOk gives a finite A, a failure
+// leaves A untouched, a bad state or input is never kOk.
+template <typename S>
+void fuzz_linearize(Decoder<S>& d) {
+  using Quad = liedyn::Quadrotor<S>;
+  Quad q;
+  if (!liedyn::ok(Quad::make(liedyn::crazyflie2<S>(), q))) return;
+  typename Quad::State y;
+  y.g.R = d.rotation();
+  y.g.p = d.template vec<3>(S(10));
+  y.x = d.template vec<10>(S(10));
+  if (d.valid()) y.x.template tail<4>() = y.x.template tail<4>().cwiseAbs() * S(200);
+  const typename Quad::Input u = d.template vec<4>(S(2000));
+  Eigen::Matrix<S, Quad::Space::dim, Quad::Space::dim> A;
+  fill_sentinel(A);
+  const Eigen::Matrix<S, Quad::Space::dim, Quad::Space::dim> A_before = A;
+  const Status st = liedyn::linearize(q, y, u, S(0), A);
+  if (liedyn::ok(st)) {
+    FUZZ_CHECK(A.allFinite());
+  } else {
+    FUZZ_CHECK(same_bytes(A, A_before));
+  }
+  if (!u.allFinite() || !y.x.allFinite() || !y.g.p.allFinite() || far_off_rotation(y.g.R)) {
+    FUZZ_CHECK(!liedyn::ok(st));
+  }
+}
+
+// The number of targets: byte 0 of an input modulo kTargets selects one.
+constexpr unsigned kTargets = 32;
+
 template <typename S>
 void run(std::uint8_t target, Decoder<S>& d) {
   using SO3 = liedyn::SO3<S>;
   using SE3 = liedyn::SE3<S>;
   const bool sampled = (target & 1u) != 0;
-  switch (target % 25) {
+  switch (target % kTargets) {
     case 0: fuzz_so3(d); break;
     case 1: fuzz_se3(d); break;
     case 2: fuzz_mechanics<SO3>(d); break;
@@ -572,16 +860,40 @@ void run(std::uint8_t target, Decoder<S>& d) {
     case 22: fuzz_lie_step<liedyn::CF4, SO3>(d); break;
     case 23: fuzz_lie_step<liedyn::RKMK4, SE3>(d); break;
     case 24: fuzz_quadrotor(d); break;
+    case 25: fuzz_hover_trim(d); break;
+    case 26: fuzz_trajectories(d); break;
+    case 27: fuzz_added_mass(d); break;
+    case 28: fuzz_thrust_quadrotor(d); break;
+    case 29: fuzz_airship(d); break;
+    case 30: fuzz_closed_loop(d); break;
+    case 31: fuzz_linearize(d); break;
     default: break;
   }
 }
 
 }  // namespace
 
+namespace {
+// Executions per target, printed at exit when LIEDYN_FUZZ_STATS is set (cmake/ci_fuzz.sh sets it):
+// the per-target figures of docs/embedded.md#fuzzing-cmakeci_fuzzsh-60-s.
+unsigned long long g_executions[kTargets] = {};
+void print_target_stats() {
+  std::fprintf(stderr, "fuzz_liedyn: executions per target:");
+  for (unsigned t = 0; t < kTargets; ++t) std::fprintf(stderr, " %u:%llu", t, g_executions[t]);
+  std::fprintf(stderr, "\n");
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (std::getenv("LIEDYN_FUZZ_STATS") != nullptr) std::atexit(print_target_stats);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
   const std::uint8_t target = data[0];
   const std::uint8_t flags = data[1];
+  ++g_executions[target % kTargets];
   FuzzedDataProvider fdp(data + 2, size - 2);
   const bool valid = (flags & 2u) != 0;
   if ((flags & 1u) != 0) {
