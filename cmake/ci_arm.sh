@@ -23,23 +23,10 @@ ALIGN=${LIEDYN_ARM_EIGEN_ALIGN:-default}
 # A step uses about 1-2 KiB (docs/embedded.md); fail well before a typical 8 KiB task stack.
 STACK_LIMIT=${LIEDYN_ARM_STACK_LIMIT:-4096}
 
-install_missing() {
-  local missing=() p
-  for p in "$@"; do
-    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  local sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  echo "ci_arm: installing ${missing[*]}"
-  "${sudo[@]}" apt-get update &&
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      "${missing[@]}"
-}
-if command -v dpkg >/dev/null 2>&1; then
-  install_missing gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
+# shellcheck source=cmake/ci_install.sh
+. cmake/ci_install.sh
+install_missing ci_arm gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
     libeigen3-dev cmake ninja-build || true
-fi
 if ! command -v arm-none-eabi-g++ >/dev/null 2>&1 ||
    ! echo '#include <cmath>' | arm-none-eabi-g++ -x c++ -fsyntax-only - >/dev/null 2>&1; then
   if [ "${LIEDYN_ARM_OPTIONAL:-0}" = 1 ]; then

@@ -16,22 +16,9 @@ BUILD_DIR=${BUILD_DIR:-build/embedded/fuzz}
 CXX_FUZZ=${CXX_FUZZ:-clang++-14}
 EIGEN_INCLUDE=${EIGEN_INCLUDE:-/usr/include/eigen3}
 
-install_missing() {
-  local missing=() p
-  for p in "$@"; do
-    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  local sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  echo "ci_fuzz: installing ${missing[*]}"
-  "${sudo[@]}" apt-get update
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-    "${missing[@]}"
-}
-if command -v dpkg >/dev/null 2>&1; then
-  install_missing clang-14 libclang-rt-14-dev libeigen3-dev
-fi
+# shellcheck source=cmake/ci_install.sh
+. cmake/ci_install.sh
+install_missing ci_fuzz clang-14 libclang-rt-14-dev libeigen3-dev
 
 mkdir -p "$BUILD_DIR/work"
 start=$SECONDS

@@ -17,23 +17,10 @@ BUILD_DIR=${BUILD_DIR:-build/embedded/qemu}
 EIGEN_INCLUDE=${EIGEN_INCLUDE:-/usr/include/eigen3}
 TOL=${LIEDYN_QEMU_TOL:-1e-4}
 
-install_missing() {
-  local missing=() p
-  for p in "$@"; do
-    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  local sudo=()
-  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-  echo "ci_qemu: installing ${missing[*]}"
-  "${sudo[@]}" apt-get update
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-    "${missing[@]}"
-}
-if command -v dpkg >/dev/null 2>&1; then
-  install_missing qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
+# shellcheck source=cmake/ci_install.sh
+. cmake/ci_install.sh
+install_missing ci_qemu qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
     libstdc++-arm-none-eabi-newlib libeigen3-dev g++
-fi
 
 mkdir -p "$BUILD_DIR"
 start=$SECONDS

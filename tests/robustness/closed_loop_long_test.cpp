@@ -5,6 +5,9 @@
 //     (re-projected every 50 steps), in double: the rotation stays on the
 //     group, the tracking error stays bounded after the ramp, and a second run gives bitwise the
 //     same states (compared every 1e6 steps).
+//   * 1e8 steps of a float closed loop (a rate loop on the thrust-level Lee 2010 vehicle, RK4)
+//     under FixedStep's default re-projection: the rotation stays far inside the on-group
+//     tolerance.
 //   * 1e6 steps (dt = 10 ms, 10,000 s) of the ideal-fluid airship pendulum with CG4: the
 //     relative energy drift stays at the integrator's level, growing no faster than linearly
 //     from its value after 1e5 steps.
@@ -15,10 +18,14 @@
 #include <cstdio>
 #include <cstring>
 
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "liedyn/integrate/crouch_grossman.hpp"
+#include "liedyn/integrate/fixed_step.hpp"
 #include "liedyn/integrate/rk4.hpp"
+#include "liedyn/models/rotor.hpp"
 #include "robustness/closed_loop_support.hpp"
 
 namespace liedyn {
@@ -69,6 +76,83 @@ void quad_long_run(const char* name, int project_every, double orthogonality_bou
 TEST(ClosedLoopLong, QuadrotorCG4TenMillionSteps) { quad_long_run<CG4>("CG4", 0, 1e-10); }
 // RK4 leaves the group by O(h^5) a step; re-projected every 50 steps it stays at rounding.
 TEST(ClosedLoopLong, QuadrotorRK4TenMillionSteps) { quad_long_run<RK4>("RK4", 50, 1e-10); }
+
+// A float closed loop of 1e8 steps under FixedStep's default re-projection (every
+// kDefaultProjectionInterval steps, 45 in float, derived from epsilon): the Lee 2010 vehicle,
+// thrust-level, with gravity off and its body rate held by a rate loop at a tumbling set point
+// (0.3, -0.2, 1.0) rad/s, so R turns without rest for 1e8 steps of 2 ms (200,000 s), stepped by
+// RK4, which leaves the group at every step. The rate loop (M = J k (w_d - w) + w x J w, zero
+// collective thrust) keeps each step cheap, so the run fits the long step's budget; the flagship's
+// figure-eight loop in float costs 2.4 us a step (its reference evaluates sin and cos of
+// omega t ~ 1e5 rad). Without re-projection the same loop is run for 1e7 steps for comparison.
+struct FloatRateLoop {
+  using Quad = ThrustQuadrotor<float>;
+  using State = Quad::State;
+  using Input = Quad::Input;
+  Quad quad;
+  Eigen::Matrix4f allocation_inverse;  // (T, M) -> rotor thrusts
+  Eigen::Matrix3f J;
+  Eigen::Vector3f w_d{0.3f, -0.2f, 1.0f};
+  Status status = Status::kOk;
+
+  FloatRateLoop() {
+    QuadrotorParams<float, Actuation::kRotorThrust, 4> p = lee2010<float>();
+    p.gravity = 0.0f;
+    status = Quad::make(p, quad);
+    allocation_inverse = thrust_moment_matrix<float, 4>(p.rotors).inverse();
+    J = p.inertia;
+  }
+  Input command(const State& y) const noexcept {
+    const Eigen::Vector3f w = Quad::twist(y).head<3>();
+    const Eigen::Vector3f M = J * (20.0f * (w_d - w)) + w.cross(J * w);
+    Eigen::Vector4f tm;
+    tm << 0.0f, M;
+    return allocation_inverse * tm;
+  }
+  // Runs n steps from the set point with re-projection every `project_every` steps (negative:
+  // FixedStep's default); returns the largest max |R^T R - I| seen (sampled every 997 steps, a
+  // prime, so every phase of the projection interval is seen) and the final rate error.
+  Status run(std::int64_t n, int project_every, double& worst_orth, double& rate_error) const {
+    FixedStep<RK4, Quad> loop(quad);
+    Quad::Tangent xi;
+    xi << w_d, Eigen::Vector3f::Zero();
+    const State y0 = Quad::make_state(SE3<float>::identity(), xi);
+    Status st = loop.reset(y0, 0.0f, 0.002f);
+    if (ok(st) && project_every >= 0) st = loop.set_projection_every(project_every);
+    if (!ok(st)) return st;
+    worst_orth = 0.0;
+    const auto law = [this](const State& y, float) noexcept -> Input { return command(y); };
+    st = loop.run(n, law, [&worst_orth](const State& y, float, std::int64_t k) noexcept {
+      if (k % 997 != 0) return;
+      const Eigen::Matrix3d R = y.g.R.cast<double>();
+      worst_orth = std::max(worst_orth,
+                            (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff());
+    });
+    rate_error = static_cast<double>((Quad::twist(loop.state()).head<3>() - w_d).norm());
+    return st;
+  }
+};
+
+TEST(ClosedLoopLong, FloatRateLoopHundredMillionStepsDefaultProjection) {
+  const FloatRateLoop loop;
+  ASSERT_EQ(loop.status, Status::kOk);
+  const auto start = std::chrono::steady_clock::now();
+  double orth = 0.0, rate_error = 0.0;
+  ASSERT_EQ(loop.run(100000000, -1, orth, rate_error), Status::kOk);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double orth_off = 0.0, rate_error_off = 0.0;
+  ASSERT_EQ(loop.run(10000000, 0, orth_off, rate_error_off), Status::kOk);
+  const double kOnGroup = static_cast<double>(Tolerance<float>::kOnGroup);
+  std::printf("[long] float rate loop, RK4, default re-projection (every %d steps): 1e8 steps in "
+              "%.1f s (%.3f us/step); max |R^T R - I| %.3e (kOnGroup %.3e), rate error %.3e "
+              "rad/s; without re-projection, after 1e7 steps: %.3e\n",
+              FixedStep<RK4, FloatRateLoop::Quad>::kDefaultProjectionInterval, seconds,
+              1e6 * seconds / 1e8, orth, kOnGroup, rate_error, orth_off);
+  EXPECT_LT(orth, 1e-3 * kOnGroup);
+  EXPECT_LT(rate_error, 1e-4);
+  EXPECT_GT(orth_off, orth);  // the default is what keeps it there
+}
 
 TEST(ClosedLoopLong, AirshipIdealFluidMillionSteps) {
   ShipPendulum<double, CG4> ship(0.01);
