@@ -4,7 +4,8 @@
 # then fuzz for a bounded time. Fails on any finding: a crash, a sanitizer report, a hang longer
 # than -timeout, or a violated property (the harness traps; see its header and docs/embedded.md).
 #   bash cmake/ci_fuzz.sh               build into build/embedded/fuzz and fuzz for 60 s
-#   FUZZ_SECONDS=600 bash cmake/ci_fuzz.sh
+#   FUZZ_SECONDS=600 bash cmake/ci_fuzz.sh            one shared run of 10 minutes
+#   FUZZ_PER_TARGET_SECONDS=600 bash cmake/ci_fuzz.sh 10 minutes for each target in turn
 # A finding is left as build/embedded/fuzz/crash-* (or timeout-*, oom-*): replay it with
 #   build/embedded/fuzz/fuzz_liedyn <file>, and turn it into a regression test in tests/robustness/.
 # Installs clang-14, libclang-rt-14-dev and libeigen3-dev when missing (apt-get, as root or sudo).
@@ -38,6 +39,31 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 
 # 1) every seed, once (regression inputs live there too).
 "$BUILD_DIR/fuzz_liedyn" -runs=0 tests/fuzz/corpus
+# 2') FUZZ_PER_TARGET_SECONDS=N: instead of one shared run, N seconds for each target in turn
+#     (LIEDYN_FUZZ_TARGET pins byte 0), e.g. FUZZ_PER_TARGET_SECONDS=600 for 10 minutes each.
+if [ -n "${FUZZ_PER_TARGET_SECONDS:-}" ]; then
+  targets=$(sed -n 's/^constexpr unsigned kTargets = \([0-9]*\);.*/\1/p' tests/fuzz/fuzz_liedyn.cpp)
+  [ -n "$targets" ] || { echo "ci_fuzz: kTargets not found in the harness" >&2; exit 1; }
+  for ((t = 0; t < targets; t++)); do
+    mkdir -p "$BUILD_DIR/work_$t"
+    rc=0
+    LIEDYN_FUZZ_TARGET=$t "$BUILD_DIR/fuzz_liedyn" -max_total_time="$FUZZ_PER_TARGET_SECONDS" \
+      -timeout=10 -rss_limit_mb=2048 -max_len=512 -print_final_stats=1 \
+      -artifact_prefix="$BUILD_DIR/target${t}-" "$BUILD_DIR/work_$t" tests/fuzz/corpus \
+      >"$BUILD_DIR/fuzz_$t.log" 2>&1 || rc=$?
+    if [ $rc -ne 0 ]; then
+      tail -n 60 "$BUILD_DIR/fuzz_$t.log"
+      echo "ci_fuzz: FINDING in target $t (exit $rc); artifacts: $BUILD_DIR/target${t}-*" >&2
+      exit 1
+    fi
+    printf 'ci_fuzz: target %2d: %s executions, %s new units, no finding\n' "$t" \
+      "$(sed -n 's/^stat::number_of_executed_units: *//p' "$BUILD_DIR/fuzz_$t.log")" \
+      "$(sed -n 's/^stat::new_units_added: *//p' "$BUILD_DIR/fuzz_$t.log")"
+  done
+  echo "ci_fuzz: every target fuzzed for $FUZZ_PER_TARGET_SECONDS s with no finding"
+  exit 0
+fi
+
 # 2) fuzz: new inputs go to the first (scratch) directory; the seed directory is only read.
 start=$SECONDS
 rc=0

@@ -877,6 +877,9 @@ namespace {
 // Executions per target, printed at exit when LIEDYN_FUZZ_STATS is set (cmake/ci_fuzz.sh sets it):
 // the per-target figures of docs/embedded.md#fuzzing-cmakeci_fuzzsh-60-s.
 unsigned long long g_executions[kTargets] = {};
+// LIEDYN_FUZZ_TARGET=<k> pins every input to target k (byte 0 is then ignored): the per-target
+// runs of cmake/ci_fuzz.sh (FUZZ_PER_TARGET_SECONDS). -1: byte 0 selects.
+int g_forced_target = -1;
 void print_target_stats() {
   std::fprintf(stderr, "fuzz_liedyn: executions per target:");
   for (unsigned t = 0; t < kTargets; ++t) std::fprintf(stderr, " %u:%llu", t, g_executions[t]);
@@ -886,12 +889,17 @@ void print_target_stats() {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   if (std::getenv("LIEDYN_FUZZ_STATS") != nullptr) std::atexit(print_target_stats);
+  if (const char* forced = std::getenv("LIEDYN_FUZZ_TARGET")) {
+    const long k = std::strtol(forced, nullptr, 10);
+    if (k >= 0 && k < static_cast<long>(kTargets)) g_forced_target = static_cast<int>(k);
+  }
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
-  const std::uint8_t target = data[0];
+  const std::uint8_t target =
+      g_forced_target >= 0 ? static_cast<std::uint8_t>(g_forced_target) : data[0];
   const std::uint8_t flags = data[1];
   ++g_executions[target % kTargets];
   FuzzedDataProvider fdp(data + 2, size - 2);

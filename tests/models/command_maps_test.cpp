@@ -163,10 +163,26 @@ TYPED_TEST(CommandMapsTest, ForsterFitRoundTripsAndSaturates) {
   EXPECT_TRUE(same_bytes(c, S(0)));
   S W(0);
   ASSERT_EQ(m.speed_for_command(S(0), W), Status::kOk);
-  EXPECT_NEAR(double(W), 380.8359 * 2.0 * 3.14159265358979323846 / 60.0, 8.0 * Tol<S>::kIdentity * 40.0);
+  EXPECT_NEAR(double(W), 380.8359, 8.0 * Tol<S>::kIdentity * 400.0);  // rad/s
   W = S(-7);
   EXPECT_EQ(m.speed_for_command(std::numeric_limits<S>::quiet_NaN(), W), Status::kNotFinite);
   EXPECT_TRUE(same_bytes(W, S(-7)));
+}
+
+// The speed fit is in rad/s (Foerster 2015, Sec. 3.3.2): full command gives 3,052 rad/s (29,100
+// rpm), and the thrust and speed fits together imply a thrust coefficient T / W^2 inside the
+// range published for the Crazyflie (1.28e-8 in CrazyS, 2.3e-8 in RotorPy, N/(rad/s)^2). Read
+// as rpm, as it once was here, the speed is 320 rad/s and T / W^2 is 90 times too large.
+TYPED_TEST(CommandMapsTest, ForsterSpeedFitIsInRadiansPerSecond) {
+  using S = TypeParam;
+  const ForsterPwmMap<S> m;
+  S W(0), T(0);
+  ASSERT_EQ(m.speed_for_command(S(65535), W), Status::kOk);
+  ASSERT_EQ(m.thrust_for_command(S(65535), T), Status::kOk);
+  EXPECT_NEAR(double(W), 0.04076521 * 65535.0 + 380.8359, 1e-6 * 3052.0 + 3052.0 * Tol<S>::kIdentity);
+  const double k = double(T) / (double(W) * double(W));
+  EXPECT_GT(k, 1.2e-8) << k;
+  EXPECT_LT(k, 2.4e-8) << k;
 }
 
 TYPED_TEST(CommandMapsTest, SpeedForThrustInvertsRotorThrust) {

@@ -403,5 +403,54 @@ TEST(QuadrotorPresets, NumbersMatchTheirSources) {
   EXPECT_DOUBLE_EQ(lee.rotors[0].torque_ratio(), 8.004e-4);
 }
 
+// crazyflie2_sysid(): every number against its source (Foerster 2015 and the Crazyflie firmware,
+// include/liedyn/models/quadrotor_presets.hpp); k_f recomputed as the least-squares fit of
+// T = k_f W^2 to Foerster's thrust and speed fits; the hover trim's rotor speed against
+// Foerster's speed at the command whose thrust holds the vehicle (c ~ 37,300, the thesis' hover
+// point), which checks k_f, the mass and the speed fit together.
+TEST(QuadrotorPresets, Crazyflie2SysidNumbersMatchTheirSources) {
+  const QuadrotorParams<double> cf = crazyflie2_sysid<double>();
+  EXPECT_DOUBLE_EQ(cf.mass, 0.028);
+  EXPECT_DOUBLE_EQ(cf.inertia(0, 0), 16.571710e-6);
+  EXPECT_DOUBLE_EQ(cf.inertia(1, 1), 16.655602e-6);
+  EXPECT_DOUBLE_EQ(cf.inertia(2, 2), 29.261652e-6);
+  EXPECT_DOUBLE_EQ(cf.inertia(0, 1), -0.830806e-6);  // FLU -> FRD: Ixy, Ixz change sign
+  EXPECT_DOUBLE_EQ(cf.inertia(0, 2), -0.718277e-6);
+  EXPECT_DOUBLE_EQ(cf.inertia(1, 2), 1.800197e-6);
+  EXPECT_TRUE(cf.inertia.isApprox(cf.inertia.transpose(), 0.0));
+  for (const auto& r : cf.rotors) EXPECT_NEAR(r.position.head<2>().norm(), 0.046, 1e-15);
+  const auto thrust = [](double c) { return 2.130295e-11 * c * c + 1.032633e-6 * c + 5.484560e-4; };
+  const auto speed = [](double c) { return 0.04076521 * c + 380.8359; };
+  double num = 0.0, den = 0.0;
+  for (int c = 10000; c <= 60000; c += 1000) {
+    const double W2 = speed(c) * speed(c);
+    num += thrust(c) * W2;
+    den += W2 * W2;
+  }
+  EXPECT_NEAR(cf.rotors[0].k_f / (num / den), 1.0, 1e-6);
+  EXPECT_NEAR(cf.rotors[0].torque_ratio(), 0.005964552, 1e-15);
+  EXPECT_NEAR(cf.actuator.tau_up, -0.002 / std::log(0.9695404), 5e-5);
+  EXPECT_DOUBLE_EQ(cf.actuator.tau_up, cf.actuator.tau_down);
+  EXPECT_NEAR(cf.actuator.speed_max, speed(65535.0), 1e-3);
+  EXPECT_DOUBLE_EQ(cf.rotor_drag.k_d, 9.1785e-7);
+  EXPECT_DOUBLE_EQ(cf.rotor_drag.k_z, 10.311e-7);
+  EXPECT_DOUBLE_EQ(cf.gravity, 9.80665);
+
+  Quadrotor<double> q;
+  ASSERT_EQ(Quadrotor<double>::make(cf, q), Status::kOk);
+  Quadrotor<double>::State y;
+  Eigen::Vector4d u;
+  ASSERT_EQ(q.hover_trim(Eigen::Vector3d(0.0, 0.0, -1.0), 0.0, y, u), Status::kOk);
+  const double T_hover = cf.mass * cf.gravity / 4.0;
+  // Foerster's command for that thrust (the positive root of a c^2 + b c + d = T).
+  const double a = 2.130295e-11, b = 1.032633e-6, d = 5.484560e-4;
+  const double c_hover = (-b + std::sqrt(b * b - 4.0 * a * (d - T_hover))) / (2.0 * a);
+  std::printf("[ preset ] crazyflie2_sysid hover: trim speed %.1f rad/s, Foerster's speed at the "
+              "hover command c = %.0f: %.1f rad/s\n",
+              u(0), c_hover, speed(c_hover));
+  EXPECT_NEAR(c_hover, 37300.0, 100.0);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(u(i) / speed(c_hover), 1.0, 0.03) << i;
+}
+
 }  // namespace
 }  // namespace liedyn

@@ -20,10 +20,11 @@
 ///                       Identification of the Crazyflie 2.0 Nano Quadrocopter", BSc thesis, ETH
 ///                       Zurich, IDSC, 2015). The thesis text was not consulted: the numbers
 ///                       a = 2.130295e-11, b = 1.032633e-6, d = 5.484560e-4 (N per motor, c in
-///                       0..65535) and Omega_rpm = 0.04076521 c + 380.8359 are as quoted, with
-///                       the thesis named as their source, in public Crazyflie controller and
-///                       simulator code; second-hand. Measured at one (unstated here) battery
-///                       voltage on the 2.0 propellers.
+///                       0..65535) and Omega = 0.04076521 c + 380.8359 rad/s (the thesis'
+///                       Sec. 3.3.2, as quoted; 3,052 rad/s = 29,100 rpm at full command) are
+///                       as quoted, with the thesis named as their source, in public Crazyflie
+///                       controller and simulator code; second-hand. Measured at one (unstated
+///                       here) battery voltage on the 2.0 propellers.
 ///   speed_for_thrust    W = sqrt(T / k_f) for a rotor (models/rotor.hpp).
 ///
 /// Contract (as Quadrotor::saturate): a non-finite command or parameter gives kNotFinite and
@@ -211,7 +212,7 @@ struct CrazyflieVoltageMap {
 };
 
 /// Foerster's 2015 Crazyflie 2.0 fit (header; second-hand numbers): T = a c^2 + b c + d per
-/// motor [N], c the 16-bit PWM command in [0, pwm_max]; rotor speed Omega [rpm] =
+/// motor [N], c the 16-bit PWM command in [0, pwm_max]; rotor speed Omega [rad/s] =
 /// s1 c + s0 from the same identification (s1 = 0.04076521, s0 = 380.8359, as quoted with it).
 template <typename Scalar>
 struct ForsterPwmMap {
@@ -241,17 +242,16 @@ struct ForsterPwmMap {
     T = d + cc * (b + a * cc);
     return clipped ? Status::kSaturated : Status::kOk;
   }
-  /// Rotor speed [rad/s] of command c (clipped to [0, pwm_max]): (s1 c + s0) 2 pi / 60 with
-  /// s1 = 0.04076521 rpm, s0 = 380.8359 rpm (Foerster 2015, second-hand). Statuses as
-  /// thrust_for_command.
+  /// Rotor speed [rad/s] of command c (clipped to [0, pwm_max]): s1 c + s0 with s1 = 0.04076521
+  /// rad/s, s0 = 380.8359 rad/s (Foerster 2015, Sec. 3.3.2, second-hand; the fit was made for
+  /// c >= 1000, below which the motors do not turn reliably). Statuses as thrust_for_command.
   Status speed_for_command(const Scalar& c, Scalar& W) const noexcept {
     const Status s = validate();
     if (!ok(s)) return s;
     if (!is_finite_scalar(c)) return Status::kNotFinite;
     bool clipped = false;
     const Scalar cc = command_detail::clamp(c, Scalar(0), pwm_max, clipped);
-    constexpr double kRpmToRadPerSecond = 2.0 * 3.14159265358979323846 / 60.0;
-    W = (Scalar(0.04076521) * cc + Scalar(380.8359)) * Scalar(kRpmToRadPerSecond);
+    W = Scalar(0.04076521) * cc + Scalar(380.8359);
     return clipped ? Status::kSaturated : Status::kOk;
   }
   /// Command c for thrust T (clipped to [T(0), T(pwm_max)]); c = 2 (T - d) / (b + sqrt(b^2 +

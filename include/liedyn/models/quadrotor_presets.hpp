@@ -8,6 +8,13 @@
 ///                  [RotorPy] `spencerfolk/rotorpy@9b760b8`, rotorpy/vehicles/crazyflie_params.py
 ///                  (tau_m = 0.072 s is the value at RotorPy HEAD; it was 0.005 s before commit
 ///                  2499cab, 2026-03-10).
+///   crazyflie2_sysid()  Bitcraze Crazyflie 2.0 from its own system identification and
+///                  firmware (not from a simulator), quad X, motors:
+///                  [Foe15] J. Foerster, "System Identification of the Crazyflie 2.0 Nano
+///                  Quadrocopter", BSc thesis, ETH Zurich, 2015, doi:10.3929/ethz-b-000214143
+///                  (numbers as quoted from it in public Crazyflie code and notes: second-hand);
+///                  [CFW] bitcraze/crazyflie-firmware@2c31107
+///                  src/platform/interface/platform_defaults_cf2.h (ARM_LENGTH, CF_MASS).
 ///   hummingbird()  AscTec Hummingbird as in RotorS, quad +, motors.
 ///                  [RotorS] `ethz-asl/rotors_simulator@cd813b7`,
 ///                  rotors_description/urdf/hummingbird.xacro (HB below).
@@ -50,6 +57,51 @@ QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> crazyflie2() noexcept {
   // 7e74ea7, 2025-03-31).
   p.body_drag.coefficients.setZero();
   // Rotor inertia: not in RotorPy (no gyroscopic term there); no source found, so 0.
+  p.rotor_inertia = Scalar(0);
+  return p;
+}
+
+/// Crazyflie 2.0 from its system identification [Foe15] and firmware [CFW] (file comment): the
+/// vehicle-true set for flight-software work; crazyflie2() is RotorPy's set, for cross-checks
+/// against RotorPy (docs/parameters.md#crazyflie-the-vehicles-own-numbers compares the two).
+/// Motor numbering: PX4 quad X, whose spins are the Crazyflie's (M1 front-right CCW, M2
+/// rear-right CW, M3 rear-left CCW, M4 front-left CW: kCrazyflieQuadX, models/rotor_layouts.hpp).
+template <typename Scalar>
+QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> crazyflie2_sysid() noexcept {
+  QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> p;
+  p.mass = Scalar(0.028);  // [Foe15] the identified vehicle: 28.0 g ([CFW] CF_MASS is 0.027 kg)
+  // [Foe15] inertia about the centre of mass, body x forward, y left, z up [kg m^2]:
+  // diag 16.571710e-6, 16.655602e-6, 29.261652e-6; products Ixy 0.830806e-6, Ixz 0.718277e-6,
+  // Iyz 1.800197e-6 (as quoted with the thesis in crazyflie-firmware's controller_lee.c). FRD
+  // negates y and z, so Ixy and Ixz change sign and Iyz does not.
+  Eigen::Matrix<Scalar, 3, 3> J;
+  J << Scalar(16.571710e-6), Scalar(-0.830806e-6), Scalar(-0.718277e-6),  //
+      Scalar(-0.830806e-6), Scalar(16.655602e-6), Scalar(1.800197e-6),    //
+      Scalar(-0.718277e-6), Scalar(1.800197e-6), Scalar(29.261652e-6);
+  p.inertia = J;
+  // Thrust coefficient: [Foe15] gives thrust per motor T(c) = 2.130295e-11 c^2 + 1.032633e-6 c
+  // + 5.484560e-4 N (Sec. 3.3.1) and rotor speed W(c) = 0.04076521 c + 380.8359 rad/s (Sec.
+  // 3.3.2) of the PWM command c, not one k_f: k_f = 1.816631e-8 N/(rad/s)^2 is the least-squares
+  // fit of T = k_f W^2 to the two over c = 10,000, 11,000, ..., 60,000 (computed here; the test
+  // recomputes it). Yaw torque: [Foe15] tau = 0.005964552 T + 1.563383e-5 N m (Sec. 3.3.3; the
+  // firmware's thrust-to-torque constant), so k_m = 0.005964552 k_f (offset dropped).
+  // [CFW] ARM_LENGTH 0.046 m.
+  const Scalar k_f = Scalar(1.816631e-8);
+  p.rotors = quad_x_rotors<Scalar>(Scalar(0.046), k_f, Scalar(0.005964552) * k_f);
+  // [Foe15] command-to-thrust transfer function H2(z) = 7.2345374e-8 / (1 - 0.9695404 z^-1) at
+  // Ts = 0.002 s (Sec. 3.4.4): pole -Ts / ln(0.9695404) = 0.0647 s, an upper bound on the motor
+  // lag (it includes everything from the radio command to the load cell). One constant both ways.
+  p.actuator.tau_up = Scalar(0.0647);
+  p.actuator.tau_down = Scalar(0.0647);
+  p.actuator.speed_min = Scalar(0);
+  p.actuator.speed_max = Scalar(3052.384);  // [Foe15] W(65535) = 0.04076521 * 65535 + 380.8359
+  // [Foe15] aerodynamic drag: F_a = K_aero (sum of the rotor speeds) v_body with K_aero =
+  // -diag(9.1785e-7, 9.1785e-7, 10.311e-7) kg/rad (as quoted), i.e. per rotor -W_i diag(k_d,
+  // k_d, k_z) v: liedyn's rotor-drag form (models/rotor_drag.hpp) at the hub velocity.
+  p.rotor_drag.k_d = Scalar(9.1785e-7);
+  p.rotor_drag.k_z = Scalar(10.311e-7);
+  p.body_drag.coefficients.setZero();
+  // Rotor inertia: not identified in [Foe15]; 0 (no gyroscopic term), as crazyflie2().
   p.rotor_inertia = Scalar(0);
   return p;
 }
