@@ -403,6 +403,45 @@ TEST(QuadrotorPresets, NumbersMatchTheirSources) {
   EXPECT_DOUBLE_EQ(lee.rotors[0].torque_ratio(), 8.004e-4);
 }
 
+// crazyflie2_rotorpy(): RotorPy's gravity and hub constants exactly; everything else is
+// crazyflie2()'s.
+TEST(QuadrotorPresets, Crazyflie2RotorpyIsRotorpyExactly) {
+  const QuadrotorParams<double> cf = crazyflie2<double>();
+  const QuadrotorParams<double> rp = crazyflie2_rotorpy<double>();
+  EXPECT_EQ(rp.gravity, 9.81);
+  const double c = 0.043 * 0.70710678118;
+  for (int i = 0; i < 4; ++i) {
+    const auto& r = rp.rotors[static_cast<std::size_t>(i)];
+    const auto& s = cf.rotors[static_cast<std::size_t>(i)];
+    EXPECT_EQ(std::fabs(r.position(0)), c) << i;  // the constant as RotorPy writes it, bitwise
+    EXPECT_EQ(std::fabs(r.position(1)), c) << i;
+    EXPECT_EQ(r.position(0) > 0.0, s.position(0) > 0.0) << i;  // the same quadrant
+    EXPECT_EQ(r.position(1) > 0.0, s.position(1) > 0.0) << i;
+    EXPECT_EQ(r.position(2), s.position(2)) << i;
+    EXPECT_EQ(r.spin, s.spin) << i;
+    EXPECT_EQ(r.k_f, s.k_f) << i;
+    EXPECT_EQ(r.k_m, s.k_m) << i;
+  }
+  EXPECT_EQ(rp.mass, cf.mass);
+  EXPECT_TRUE(rp.inertia == cf.inertia);
+  EXPECT_EQ(rp.actuator.tau_up, cf.actuator.tau_up);
+  EXPECT_EQ(rp.actuator.speed_max, cf.actuator.speed_max);
+  EXPECT_EQ(rp.rotor_drag.k_d, cf.rotor_drag.k_d);
+  EXPECT_EQ(rp.rotor_drag.k_z, cf.rotor_drag.k_z);
+  // At rest with the rotors off, the two differ by the gravities alone: 3.35e-3 m/s^2 in v'.
+  Quadrotor<double> a, b;
+  ASSERT_EQ(Quadrotor<double>::make(cf, a), Status::kOk);
+  ASSERT_EQ(Quadrotor<double>::make(rp, b), Status::kOk);
+  const Quadrotor<double>::State y =
+      Quadrotor<double>::make_state(SE3<double>::identity(), SE3<double>::Tangent::Zero());
+  const Eigen::Vector4d off = Eigen::Vector4d::Zero();
+  // derivative() = (xi, xi', W'): index 11 is the body z-component of v' (down, at R = I).
+  const Quadrotor<double>::Space::Tangent da = a.derivative(y, off, 0.0);
+  const Quadrotor<double>::Space::Tangent db = b.derivative(y, off, 0.0);
+  EXPECT_NEAR(db(11) - da(11), 9.81 - 9.80665, 1e-12);
+  EXPECT_EQ((db - da).head<11>().cwiseAbs().maxCoeff(), 0.0);
+}
+
 // crazyflie2_sysid(): every number against its source (Foerster 2015 and the Crazyflie firmware,
 // include/liedyn/models/quadrotor_presets.hpp); k_f recomputed as the least-squares fit of
 // T = k_f W^2 to Foerster's thrust and speed fits; the hover trim's rotor speed against

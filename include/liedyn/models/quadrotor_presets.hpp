@@ -8,6 +8,8 @@
 ///                  [RotorPy] `spencerfolk/rotorpy@9b760b8`, rotorpy/vehicles/crazyflie_params.py
 ///                  (tau_m = 0.072 s is the value at RotorPy HEAD; it was 0.005 s before commit
 ///                  2499cab, 2026-03-10).
+///   crazyflie2_rotorpy()  crazyflie2() with RotorPy's gravity (9.81) and hub constants as
+///                  written: RotorPy exactly.
 ///   crazyflie2_sysid()  Bitcraze Crazyflie 2.0 from its own system identification and
 ///                  firmware (not from a simulator), quad X, motors:
 ///                  [Foe15] J. Foerster, "System Identification of the Crazyflie 2.0 Nano
@@ -58,6 +60,23 @@ QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> crazyflie2() noexcept {
   p.body_drag.coefficients.setZero();
   // Rotor inertia: not in RotorPy (no gyroscopic term there); no source found, so 0.
   p.rotor_inertia = Scalar(0);
+  return p;
+}
+
+/// crazyflie2() exactly as RotorPy writes it, to reproduce RotorPy: its gravity 9.81 m/s^2
+/// ([RotorPy] rotorpy/vehicles/multirotor.py, self.g = 9.81) and its hub positions
+/// 0.043 (+-0.70710678118, +-0.70710678118, 0) as the file writes them (CF l.31-34; FLU there,
+/// FRD here), where crazyflie2() keeps the standard gravity and d/sqrt(2)
+/// (docs/differences.md#crazyflie-hub-positions-and-gravity).
+template <typename Scalar>
+QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> crazyflie2_rotorpy() noexcept {
+  QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> p = crazyflie2<Scalar>();
+  p.gravity = Scalar(9.81);
+  const Scalar c = Scalar(0.043) * Scalar(0.70710678118);
+  for (Rotor<Scalar>& r : p.rotors) {
+    r.position(0) = r.position(0) > Scalar(0) ? c : -c;
+    r.position(1) = r.position(1) > Scalar(0) ? c : -c;
+  }
   return p;
 }
 
