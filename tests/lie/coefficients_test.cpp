@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -302,6 +303,73 @@ TYPED_TEST(CoefficientsTest, LeadingCoefficientAtZero) {
   EXPECT_NEAR(static_cast<double>(f.D()), 1.0 / 12, eps);
   EXPECT_NEAR(static_cast<double>(f.Q2()), 1.0 / 24, eps);
   EXPECT_NEAR(static_cast<double>(f.Q3()), 1.0 / 120, eps);
+}
+
+// Where the groups evaluate F by its closed form (SeriesPolicy: t^2 >= kAngle2), and the rounding
+// model that set F's series switch (docs/integrators.md#series-thresholds): kRoundingK,
+// kRoundingM of lie/coefficients.hpp.
+template <typename Scalar>
+void closed_form_model(Fn f, Scalar& t2_start, double& K, int& m) {
+  using lie_detail::SeriesPolicy;
+  switch (f) {
+    case Fn::kA:
+      t2_start = SeriesPolicy<Scalar, FnA>::kAngle2, K = FnA::kRoundingK, m = FnA::kRoundingM;
+      return;
+    case Fn::kB:
+      t2_start = SeriesPolicy<Scalar, FnB>::kAngle2, K = FnB::kRoundingK, m = FnB::kRoundingM;
+      return;
+    case Fn::kC:
+      t2_start = SeriesPolicy<Scalar, FnC>::kAngle2, K = FnC::kRoundingK, m = FnC::kRoundingM;
+      return;
+    case Fn::kD:
+      t2_start = SeriesPolicy<Scalar, FnD>::kAngle2, K = FnD::kRoundingK, m = FnD::kRoundingM;
+      return;
+    case Fn::kQ2:
+      t2_start = SeriesPolicy<Scalar, FnQ2>::kAngle2, K = FnQ2::kRoundingK, m = FnQ2::kRoundingM;
+      return;
+    case Fn::kQ3:
+      t2_start = SeriesPolicy<Scalar, FnQ3>::kAngle2, K = FnQ3::kRoundingK, m = FnQ3::kRoundingM;
+      return;
+  }
+}
+
+// The rounding model behind every switch: from where the groups take the closed form up to t = 3,
+// its relative error is at most K eps / t^m with the K of lie/coefficients.hpp (the measured
+// maximum over 3e6 angles, rounded up). 20,000 seeded log-uniform angles per function and scalar.
+// A K fitted too low fails here: Q2's first K, 20 from 3000 angles, is exceeded (26.9 measured),
+// which had put its double switch where the closed form already lost 15 eps.
+TYPED_TEST(CoefficientsTest, ClosedFormsStayWithinTheirRoundingModel) {
+  using S = TypeParam;
+  std::mt19937_64 rng(20261220);
+  for (Fn f : kAllFns) {
+    S t2_start(0);
+    double K = 0.0;
+    int m = 0;
+    closed_form_model<S>(f, t2_start, K, m);
+    std::uniform_real_distribution<double> u(0.5 * std::log(static_cast<double>(t2_start)),
+                                             std::log(3.0));
+    double worst = 0.0, at = 0.0;
+    int n = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const S t = static_cast<S>(std::exp(u(rng)));
+      const S t2 = t * t;
+      if (t2 < t2_start) continue;  // rounded below the switch: the series' domain
+      const double tr = static_cast<double>(reference_argument(t2));
+      const double k = static_cast<double>(relative_error_at(f, t2)) /
+                       static_cast<double>(Tol<S>::kEps) * std::pow(tr, m);
+      ++n;
+      if (k > worst) {
+        worst = k;
+        at = tr;
+      }
+    }
+    std::printf("[coefficients] %-6s %-2s closed form: max (error/eps) t^%d = %6.2f at t = %.4g "
+                "over %d angles from t = %.4g (K = %g)\n",
+                std::is_same_v<S, float> ? "float" : "double", fn_name(f), m, worst, at, n,
+                std::sqrt(static_cast<double>(t2_start)), K);
+    EXPECT_GT(n, 19000) << fn_name(f);
+    EXPECT_LE(worst, K) << fn_name(f);
+  }
 }
 
 // Against the long-double reference at every edge angle, both sides of every switch and a sweep

@@ -46,8 +46,10 @@ constexpr double alternating(int k) { return (k % 2 == 0) ? 1.0 : -1.0; }
 
 // kRoundingK, kRoundingM: the closed form's rounding error is modelled as at most K eps / t^m;
 // K is its measured maximum of (relative error / eps) t^m over 3e6 log-uniform angles in
-// [1e-3, 3] against long double, rounded up (docs/integrators.md#series-thresholds). It sets N:
-// an underestimated K puts the switch where the closed form already loses more than 16 eps.
+// [1e-3, 3] against long double, rounded up (docs/integrators.md#series-thresholds), and checked
+// on the groups' own evaluation path by tests/lie/coefficients_test.cpp
+// (ClosedFormsStayWithinTheirRoundingModel). It sets N: an underestimated K puts the switch where
+// the closed form already loses more than 16 eps.
 struct FnA {  // sin t / t = sum (-1)^k t^2k / (2k+1)!
   static constexpr double coefficient(int k) { return alternating(k) / factorial(2 * k + 1); }
   static constexpr double kRoundingK = 1.0;
@@ -99,7 +101,7 @@ struct FnQ3 {  // (2t - 3 sin t + t cos t)/(2 t^5) = sum (-1)^k (k+1) t^2k / (2k
   static constexpr double coefficient(int k) {
     return alternating(k) * static_cast<double>(k + 1) / factorial(2 * k + 5);
   }
-  static constexpr double kRoundingK = 220.0;
+  static constexpr double kRoundingK = 240.0;
   static constexpr int kRoundingM = 4;
   static constexpr int kMaxTerms = 11;
 };
