@@ -103,42 +103,34 @@ LD reference(Fn f, LD t) {
   return 0.0L;
 }
 
-template <typename Scalar>
-Scalar switch_t2(Fn f) {
+// Calls v with a value of F's traits type (FnA ... FnQ3): the one place that maps Fn to a type.
+template <typename Visitor>
+auto visit_fn(Fn f, Visitor&& v) {
   switch (f) {
     case Fn::kA:
-      return SeriesSwitch<Scalar, FnA>::kAngle2;
+      return v(FnA{});
     case Fn::kB:
-      return SeriesSwitch<Scalar, FnB>::kAngle2;
+      return v(FnB{});
     case Fn::kC:
-      return SeriesSwitch<Scalar, FnC>::kAngle2;
+      return v(FnC{});
     case Fn::kD:
-      return SeriesSwitch<Scalar, FnD>::kAngle2;
+      return v(FnD{});
     case Fn::kQ2:
-      return SeriesSwitch<Scalar, FnQ2>::kAngle2;
+      return v(FnQ2{});
     case Fn::kQ3:
-      return SeriesSwitch<Scalar, FnQ3>::kAngle2;
+      break;
   }
-  return Scalar(0);
+  return v(FnQ3{});
+}
+
+template <typename Scalar>
+Scalar switch_t2(Fn f) {
+  return visit_fn(f, [](auto F) { return SeriesSwitch<Scalar, decltype(F)>::kAngle2; });
 }
 
 template <typename Scalar>
 bool below(Fn f, Scalar t2) {
-  switch (f) {
-    case Fn::kA:
-      return below_switch<FnA>(t2);
-    case Fn::kB:
-      return below_switch<FnB>(t2);
-    case Fn::kC:
-      return below_switch<FnC>(t2);
-    case Fn::kD:
-      return below_switch<FnD>(t2);
-    case Fn::kQ2:
-      return below_switch<FnQ2>(t2);
-    case Fn::kQ3:
-      return below_switch<FnQ3>(t2);
-  }
-  return false;
+  return visit_fn(f, [t2](auto F) { return below_switch<decltype(F)>(t2); });
 }
 
 // The argument at which the header evaluates: t2 itself below A's switch (every function is then
@@ -310,27 +302,12 @@ TYPED_TEST(CoefficientsTest, LeadingCoefficientAtZero) {
 // kRoundingM of lie/coefficients.hpp.
 template <typename Scalar>
 void closed_form_model(Fn f, Scalar& t2_start, double& K, int& m) {
-  using lie_detail::SeriesPolicy;
-  switch (f) {
-    case Fn::kA:
-      t2_start = SeriesPolicy<Scalar, FnA>::kAngle2, K = FnA::kRoundingK, m = FnA::kRoundingM;
-      return;
-    case Fn::kB:
-      t2_start = SeriesPolicy<Scalar, FnB>::kAngle2, K = FnB::kRoundingK, m = FnB::kRoundingM;
-      return;
-    case Fn::kC:
-      t2_start = SeriesPolicy<Scalar, FnC>::kAngle2, K = FnC::kRoundingK, m = FnC::kRoundingM;
-      return;
-    case Fn::kD:
-      t2_start = SeriesPolicy<Scalar, FnD>::kAngle2, K = FnD::kRoundingK, m = FnD::kRoundingM;
-      return;
-    case Fn::kQ2:
-      t2_start = SeriesPolicy<Scalar, FnQ2>::kAngle2, K = FnQ2::kRoundingK, m = FnQ2::kRoundingM;
-      return;
-    case Fn::kQ3:
-      t2_start = SeriesPolicy<Scalar, FnQ3>::kAngle2, K = FnQ3::kRoundingK, m = FnQ3::kRoundingM;
-      return;
-  }
+  visit_fn(f, [&](auto F) {
+    using T = decltype(F);
+    t2_start = lie_detail::SeriesPolicy<Scalar, T>::kAngle2;
+    K = T::kRoundingK;
+    m = T::kRoundingM;
+  });
 }
 
 // The rounding model behind every switch: from where the groups take the closed form up to t = 3,
