@@ -5,10 +5,13 @@
 #include "liedyn/models/command_maps.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "liedyn/models/motor.hpp"
 #include "liedyn/models/rotor.hpp"
 #include "support/bytes.hpp"
 #include "support/tolerances.hpp"
@@ -199,6 +202,62 @@ TYPED_TEST(CommandMapsTest, SpeedForThrustInvertsRotorThrust) {
   r.k_f = S(0);
   EXPECT_EQ(speed_for_thrust(r, S(0.07), W), Status::kInvalidArgument);
   EXPECT_TRUE(same_bytes(W, S(-7)));
+}
+
+// Thrust commands through first-order motors: in range, W_c = sqrt(T / k_f) per rotor (its own
+// k_f); the thrust then follows the motor's lag, k_f W(t)^2 with W(t) the exact first-order
+// response, so at t = tau it has covered 1 - 1/e of the speed step, not the whole thrust step.
+// Out of range: the clipped speeds and kSaturated; NaN or a bad motor: W untouched.
+TYPED_TEST(CommandMapsTest, ThrustCommandsDriveFirstOrderMotors) {
+  using S = TypeParam;
+  using V4 = Eigen::Matrix<S, 4, 1>;
+  RotorArray<S, 4> rotors{};
+  const double k_f[4] = {1.8e-8, 1.9e-8, 2.0e-8, 2.1e-8};
+  for (std::size_t i = 0; i < 4; ++i) rotors[i].k_f = S(k_f[i]);
+  MotorParams<S> motor;
+  motor.tau_up = S(0.05);
+  motor.tau_down = S(0.05);
+  motor.speed_min = S(100);
+  motor.speed_max = S(3000);
+  const V4 T(S(0.06), S(0.07), S(0.08), S(0.09));
+  V4 W = V4::Constant(S(-1));
+  ASSERT_EQ((speed_commands_for_thrusts<S, 4>(rotors, motor, T, W)), Status::kOk);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(double(W(i)), std::sqrt(double(T(i)) / k_f[i]), 4.0 * 2000.0 * Tol<S>::kIdentity);
+  }
+  // The lag: from the 0.06 N speed, command 0.09 N on rotor 0; after one tau the thrust is
+  // k_f (W0 + (1 - 1/e) (W_c - W0))^2: 63 % of the way in speed, 61 % in thrust, not 100 %.
+  const S W0 = W(0);
+  V4 W_step;
+  ASSERT_EQ((speed_commands_for_thrusts<S, 4>(rotors, motor, V4::Constant(S(0.09)), W_step)),
+            Status::kOk);
+  const double W_tau = double(motor.step_response(W0, W_step(0), motor.tau_up));
+  const double expected = double(W0) + (1.0 - std::exp(-1.0)) * (double(W_step(0)) - double(W0));
+  EXPECT_NEAR(W_tau, expected, 1e-6 * expected + 4e3 * Tol<S>::kIdentity);
+  const double thrust_fraction = (k_f[0] * W_tau * W_tau - 0.06) / (0.09 - 0.06);
+  EXPECT_NEAR(thrust_fraction, 0.6086, 1e-3);
+
+  // Clipping: 10 N is beyond speed_max, a negative thrust below speed_min.
+  const V4 wild(S(10), S(-1), S(0.07), S(0));
+  ASSERT_EQ((speed_commands_for_thrusts<S, 4>(rotors, motor, wild, W)), Status::kSaturated);
+  EXPECT_TRUE(same_bytes(W(0), motor.speed_max));
+  EXPECT_TRUE(same_bytes(W(1), motor.speed_min));
+  EXPECT_TRUE(same_bytes(W(3), motor.speed_min));
+  EXPECT_NEAR(double(W(2)), std::sqrt(0.07 / k_f[2]), 4.0 * 2000.0 * Tol<S>::kIdentity);
+
+  // NaN, a bad motor, a bad rotor: the Status and W as it was.
+  const V4 before = W;
+  V4 nan_T = T;
+  nan_T(2) = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_EQ((speed_commands_for_thrusts<S, 4>(rotors, motor, nan_T, W)), Status::kNotFinite);
+  MotorParams<S> bad = motor;
+  bad.tau_up = S(0);
+  EXPECT_EQ((speed_commands_for_thrusts<S, 4>(rotors, bad, T, W)), Status::kInvalidArgument);
+  RotorArray<S, 4> bad_rotors = rotors;
+  bad_rotors[3].k_f = S(0);
+  EXPECT_EQ((speed_commands_for_thrusts<S, 4>(bad_rotors, motor, T, W)),
+            Status::kInvalidArgument);
+  EXPECT_TRUE(same_bytes(W, before));
 }
 
 }  // namespace

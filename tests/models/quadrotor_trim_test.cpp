@@ -14,6 +14,7 @@
 
 #include "liedyn/analysis/linearize_autodiff.hpp"
 #include "liedyn/analysis/trim.hpp"
+#include "liedyn/lie/attitude.hpp"
 #include "liedyn/models/quadrotor.hpp"
 #include "liedyn/models/quadrotor_presets.hpp"
 #include "liedyn/models/quadrotor_trim.hpp"
@@ -164,6 +165,67 @@ void huge_yaw_gives_a_rotation() {
 
 TEST(QuadrotorTrimTest, HugeYawGivesARotationFloat) { huge_yaw_gives_a_rotation<float>(); }
 TEST(QuadrotorTrimTest, HugeYawGivesARotationDouble) { huge_yaw_gives_a_rotation<double>(); }
+
+// trimmed_start(p, R): the hover speeds at any attitude. At R = Rz(psi) it is hover_trim()
+// bit for bit; rolled 30 deg the rotors give no moment (omega' = 0), the motors are at their
+// command (W' = 0), and the NED acceleration is g e3 - g R e3 (thrust m g along -b3): g sin 30
+// deg sideways, g (1 - cos 30 deg) down. Bad attitudes leave y and u untouched.
+template <typename S>
+void trimmed_start_at_any_attitude() {
+  Quad<S> q;
+  ASSERT_EQ(Quad<S>::make(ideal<S>(), q), Status::kOk);
+  using V3 = Eigen::Matrix<S, 3, 1>;
+  using M3 = Eigen::Matrix<S, 3, 3>;
+  const V3 p(S(1), S(-2), S(-3));
+  typename Quad<S>::State y_level, y;
+  typename Quad<S>::Input u_level, u;
+  ASSERT_EQ(q.hover_trim(p, S(0.4), y_level, u_level), Status::kOk);
+  ASSERT_EQ(q.trimmed_start(p, y_level.g.R, y, u), Status::kOk);
+  EXPECT_TRUE(y.g.R == y_level.g.R && y.g.p == y_level.g.p && y.x == y_level.x && u == u_level);
+
+  EulerZYX<S> e;
+  e.yaw = S(0.4);
+  e.roll = S(30.0 * 3.14159265358979323846 / 180.0);
+  const M3 R = rotation_from_euler_zyx(e);
+  ASSERT_EQ(q.trimmed_start(p, R, y, u), Status::kOk);
+  EXPECT_TRUE(y.g.R == R && y.g.p == p && u == u_level);
+  using Layout = typename Quad<S>::Layout;
+  auto dy = q.derivative(y, u, S(0));
+  const S g = ideal<S>().gravity;
+  const typename Layout::Tangent xi_dot = Layout::twist_rate(dy);
+  const V3 omega_dot = xi_dot.template head<3>();
+  const V3 a_body = xi_dot.template tail<3>();  // v_B' (v = 0: no transport term)
+  const V3 a_ned = R * a_body;
+  const V3 expected = g * V3::UnitZ() - g * R.col(2);
+  EXPECT_LT(static_cast<double>(omega_dot.cwiseAbs().maxCoeff()), 1e3 * test::Tol<S>::kIdentity);
+  EXPECT_LT(static_cast<double>((a_ned - expected).cwiseAbs().maxCoeff()),
+            1e2 * test::Tol<S>::kIdentity);
+  const double chord = 2.0 * static_cast<double>(g) * std::sin(0.5 * static_cast<double>(e.roll));
+  EXPECT_NEAR(static_cast<double>(expected.norm()), chord, 1e2 * test::Tol<S>::kIdentity);
+  EXPECT_LT(static_cast<double>(Layout::actuator_rate(dy).cwiseAbs().maxCoeff()),
+            1e2 * test::Tol<S>::kIdentity);
+
+  // Off the group, a reflection, non-finite: the Status, y and u as they were.
+  const typename Quad<S>::State y_before = y;
+  const typename Quad<S>::Input u_before = u;
+  M3 reflection = R;
+  reflection.col(2) = -reflection.col(2);
+  M3 nan_R = R;
+  nan_R(1, 1) = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_EQ(q.trimmed_start(p, S(2) * R, y, u), Status::kNotOnManifold);
+  EXPECT_EQ(q.trimmed_start(p, reflection, y, u), Status::kNotOnManifold);
+  EXPECT_EQ(q.trimmed_start(p, M3::Zero(), y, u), Status::kNotOnManifold);
+  EXPECT_EQ(q.trimmed_start(p, nan_R, y, u), Status::kNotFinite);
+  EXPECT_EQ(q.trimmed_start(V3::Constant(std::numeric_limits<S>::infinity()), R, y, u),
+            Status::kNotFinite);
+  EXPECT_TRUE(y.g.R == y_before.g.R && y.g.p == y_before.g.p && y.x == y_before.x &&
+              u == u_before);
+}
+
+TEST(QuadrotorTrimTest, TrimmedStartAtAnyAttitudeFloat) { trimmed_start_at_any_attitude<float>(); }
+TEST(QuadrotorTrimTest, TrimmedStartAtAnyAttitudeDouble) {
+  trimmed_start_at_any_attitude<double>();
+}
 
 }  // namespace
 }  // namespace liedyn

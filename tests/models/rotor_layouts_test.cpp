@@ -31,7 +31,7 @@ constexpr double kPiLayouts = 3.14159265358979323846;
 template <int N>
 Eigen::Vector3d layout_angular_acceleration(const RotorArray<double, N>& rotors,
                                      const Eigen::Matrix<double, N, 1>& t) {
-  using Q = Quadrotor<double, Actuation::kRotorThrust, ConstantWind<double>, N>;
+  using Q = Multirotor<double, N, Actuation::kRotorThrust>;
   typename Q::Params p;
   p.mass = 0.03;
   p.inertia = Eigen::Vector3d(1.66e-5, 1.67e-5, 2.93e-5).asDiagonal();
@@ -152,6 +152,28 @@ TEST(RotorLayoutsPx4, HexaXMatchesGeometryTomlAndFlies) {
   EXPECT_EQ((axes_right<6>(vehicle, order, mix, BodyFrame::kFRD)), 3);
   EXPECT_EQ((axes_right<6>(vehicle, order, liedyn_mixer_in_firmware_order<6>(kPx4HexaX), BodyFrame::kFRD)), 3);
   EXPECT_LT((axes_right<6>(vehicle, order, mix, BodyFrame::kFRD, false)), 3);
+}
+
+TEST(RotorLayoutsPx4, OctoXMatchesGeometryTomlAndFlies) {
+  const double c = 0.9238795, s = 0.3826834;  // octa_x.toml's positions, as written
+  const std::array<Eigen::Vector3d, 8> pos{{{c, s, 0}, {-c, -s, 0}, {s, c, 0}, {-c, s, 0},
+                                            {c, -s, 0}, {-s, -c, 0}, {s, -c, 0}, {-s, c, 0}}};
+  Eigen::Matrix<double, 3, 8> Am;
+  // direction: CW CW CCW CCW CCW CCW CW CW (+1 for CCW, as px_generate_mixers.py).
+  const auto mix = px4_mixer<8>(pos, {{-1, -1, 1, 1, 1, 1, -1, -1}}, &Am);
+  const Eigen::Matrix<double, 6, 8> A =
+      allocation_matrix<double, 8>(layout_rotors<double, 8>(kPx4OctoX, 1.0, 1.0, 0.05));
+  EXPECT_LE(scaled_error(A.topRows<3>().eval(), Am, 1.0), 1e-6);
+  const RotorArray<double, 8> vehicle =
+      reversed_rotors<8>(layout_rotors<double, 8>(kPx4OctoX, 0.4, 2e-5, 3e-7));
+  MotorOrder<8> order;
+  ASSERT_EQ((match_layout<double, 8>(kPx4OctoX, vehicle, order)), Status::kOk);
+  EXPECT_EQ(order.liedyn_of_motor, (std::array<int, 8>{{7, 6, 5, 4, 3, 2, 1, 0}}));
+  EXPECT_EQ((axes_right<8>(vehicle, order, mix, BodyFrame::kFRD)), 3);
+  EXPECT_EQ((axes_right<8>(vehicle, order, liedyn_mixer_in_firmware_order<8>(kPx4OctoX),
+                           BodyFrame::kFRD)),
+            3);
+  EXPECT_LT((axes_right<8>(vehicle, order, mix, BodyFrame::kFRD, false)), 3);
 }
 
 // --- ArduPilot: add_motor(angle, yaw_factor): roll = cos(a + 90), pitch = cos(a), yaw = +-1;

@@ -26,6 +26,9 @@
 ///                       controller and simulator code; second-hand. Measured at one (unstated
 ///                       here) battery voltage on the 2.0 propellers.
 ///   speed_for_thrust    W = sqrt(T / k_f) for a rotor (models/rotor.hpp).
+///   speed_commands_for_thrusts  thrust commands -> the commanded speeds of first-order motors
+///                       (models/motor.hpp), clipped to the motor's range: a firmware that
+///                       outputs thrusts gets the motor lag too.
 ///
 /// Contract (as Quadrotor::saturate): a non-finite command or parameter gives kNotFinite and
 /// leaves the output untouched; a command outside its range is clipped, the clipped result is
@@ -39,6 +42,7 @@
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/status.hpp"
+#include "liedyn/models/motor.hpp"
 #include "liedyn/models/rotor.hpp"
 
 namespace liedyn {
@@ -284,6 +288,39 @@ Status speed_for_thrust(const Rotor<Scalar>& rotor, const Scalar& T, Scalar& W) 
   }
   W = sqrt(T / rotor.k_f);
   return Status::kOk;
+}
+
+/// Thrust commands through first-order motors: the commanded rotor speeds [rad/s] of a
+/// motor-speed vehicle (Actuation::kRotorSpeed) for rotor thrust commands T [N], in liedyn's
+/// rotor order. A firmware that outputs thrusts then drives the vehicle's motors
+/// (models/motor.hpp), so its thrusts arrive with the motor lag, T_i(t) = k_f W_i(t)^2 with
+/// W_i' = (W_c,i - W_i) / tau, instead of instantly as on a thrust-level vehicle
+/// (Actuation::kRotorThrust). W_c,i = sqrt(T_i / k_f,i) (speed_for_thrust), clipped to
+/// [speed_min, speed_max] of `motor`.
+/// \return kNotFinite for a non-finite thrust, rotor k_f or motor parameter, kInvalidArgument
+///   for a motor that does not validate or a k_f <= 0 (W untouched in both cases); kSaturated
+///   when a thrust was negative or a speed was clipped (the clipped speeds written); else kOk.
+template <typename Scalar, int N>
+Status speed_commands_for_thrusts(const RotorArray<Scalar, N>& rotors,
+                                  const MotorParams<Scalar>& motor,
+                                  const Eigen::Matrix<Scalar, N, 1>& T,
+                                  Eigen::Matrix<Scalar, N, 1>& W) noexcept {
+  Status s = motor.validate();
+  if (!ok(s)) return s;
+  if (!T.allFinite()) return Status::kNotFinite;
+  Eigen::Matrix<Scalar, N, 1> out;
+  bool clipped = false;
+  for (int i = 0; i < N; ++i) {
+    s = speed_for_thrust(rotors[static_cast<std::size_t>(i)], T(i), out(i));
+    if (s == Status::kSaturated) {
+      clipped = true;
+    } else if (!ok(s)) {
+      return s;
+    }
+    out(i) = command_detail::clamp(out(i), motor.speed_min, motor.speed_max, clipped);
+  }
+  W = out;
+  return clipped ? Status::kSaturated : Status::kOk;
 }
 
 }  // namespace liedyn

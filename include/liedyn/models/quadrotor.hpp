@@ -30,6 +30,7 @@
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/status.hpp"
+#include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/se3.hpp"
 #include "liedyn/lie/so3.hpp"
 #include "liedyn/lie/state_space.hpp"
@@ -362,6 +363,30 @@ class Quadrotor {
   /// (the Status of allocation_pseudo_inverse()); y and u are untouched unless kOk.
   Status hover_trim(const Vector3& p, const Scalar& psi, State& y, Input& u) const noexcept {
     if (!p.allFinite() || !is_finite_scalar(psi)) return Status::kNotFinite;
+    // Rz(psi) from cos and sin of psi itself (argument reduction is theirs): the exponential of
+    // (0, 0, psi) squares psi, which overflowed to an all-NaN R for |psi| >= ~1e154 (double).
+    using std::cos;
+    using std::sin;
+    const Scalar c_psi = cos(psi);
+    const Scalar s_psi = sin(psi);
+    Matrix3 R;
+    R << c_psi, -s_psi, Scalar(0), s_psi, c_psi, Scalar(0), Scalar(0), Scalar(0), Scalar(1);
+    return trimmed_start(p, R, y, u);
+  }
+
+  /// A trimmed start at any attitude: the vehicle at NED position p [m] with attitude R = R_WB,
+  /// at rest, its rotors at the hover trim's speeds (the thrusts of hover_trim(): total thrust
+  /// m g along -b3, no moment; motor state = command). Level (R = Rz(psi)) this is hover_trim();
+  /// tilted, it is the state a flight controller recovers from: the thrust m g tilts with the
+  /// body and the vehicle starts to accelerate sideways and to sink, with no torque from the
+  /// rotors. For an attitude in another convention, convert it first (convert_rotation,
+  /// lie/frames.hpp; rotation_from_quaternion, euler_zyx, lie/attitude.hpp).
+  /// kNotFinite for a non-finite p or R, kNotOnManifold unless R is a rotation within
+  /// Tolerance::kOnGroup (entrywise |R^T R - I|, det R > 0), else hover_trim()'s Status; y and u
+  /// are untouched unless kOk.
+  Status trimmed_start(const Vector3& p, const Matrix3& R, State& y, Input& u) const noexcept {
+    if (!p.allFinite() || !R.allFinite()) return Status::kNotFinite;
+    if (!SO3<Scalar>::is_valid(R, Tolerance<Scalar>::kOnGroup)) return Status::kNotOnManifold;
     using std::sqrt;
     const Eigen::Matrix<Scalar, 4, N> B = thrust_moment_matrix<Scalar, N>(params_.rotors);
     Eigen::Matrix<Scalar, N, 4> P;
@@ -382,14 +407,8 @@ class Quadrotor {
     } else {
       command = T;
     }
-    // Rz(psi) from cos and sin of psi itself (argument reduction is theirs): the exponential of
-    // (0, 0, psi) squares psi, which overflowed to an all-NaN R for |psi| >= ~1e154 (double).
-    using std::cos;
-    using std::sin;
-    const Scalar c_psi = cos(psi);
-    const Scalar s_psi = sin(psi);
     typename Group::Element g;
-    g.R << c_psi, -s_psi, Scalar(0), s_psi, c_psi, Scalar(0), Scalar(0), Scalar(0), Scalar(1);
+    g.R = R;
     g.p = p;
     y = make_state(g, Tangent::Zero(), command);
     u = command;
@@ -421,5 +440,16 @@ class Quadrotor {
 /// A thrust-level quadrotor (no motor state; input = rotor thrusts).
 template <typename Scalar, typename WindT = ConstantWind<Scalar>, int N = 4>
 using ThrustQuadrotor = Quadrotor<Scalar, Actuation::kRotorThrust, WindT, N>;
+
+/// A vehicle of N rotors with the rotor count where it reads naturally: Multirotor<double, 6> is
+/// Quadrotor<double, Actuation::kRotorSpeed, ConstantWind<double>, 6> (in Quadrotor's own list
+/// the count comes after the wind type, so Quadrotor<double, Actuation::kRotorSpeed, 6> does not
+/// compile).
+template <typename Scalar, int N, Actuation A = Actuation::kRotorSpeed,
+          typename WindT = ConstantWind<Scalar>>
+using Multirotor = Quadrotor<Scalar, A, WindT, N>;
+/// The parameters of a Multirotor<Scalar, N, A>: QuadrotorParams<Scalar, A, N>.
+template <typename Scalar, int N, Actuation A = Actuation::kRotorSpeed>
+using MultirotorParams = QuadrotorParams<Scalar, A, N>;
 
 }  // namespace liedyn

@@ -17,7 +17,7 @@
 ///
 /// Sources (each layout below cites its own file):
 ///   [PX4-toml]  PX4/PX4-Autopilot, src/lib/mixer/MultirotorMixer/geometries/{quad_x, quad_plus,
-///               hex_x}.toml (the legacy mixer geometries; positions FRD, "direction" CW/CCW seen
+///               hex_x, octa_x}.toml (the legacy mixer geometries; positions FRD, "direction" CW/CCW seen
 ///               from above; px_generate_mixers.py: torque = Ct pos x axis - Cm axis dir,
 ///               dir = +1 for CCW, axis = -e3). The control-allocation airframes (4001 quad X)
 ///               keep the quad X order (PX4 docs, "Adding a new frame").
@@ -72,6 +72,11 @@ inline constexpr RotorLayout<4> kPx4QuadPlus{{{90.0, -90.0, 0.0, 180.0}}, {{-1, 
 /// 4 rear-right CCW, 5 front-right CCW, 6 rear-left CW.
 inline constexpr RotorLayout<6> kPx4HexaX{{{90.0, -90.0, -30.0, 150.0, 30.0, -150.0}},
                                           {{1, -1, 1, -1, -1, 1}}};
+/// PX4 octo X [PX4-toml octa_x.toml, positions (cos a, sin a) with a = +-22.5, +-67.5, +-112.5,
+/// +-157.5 deg]: 1 front-right CW, 2 rear-left CW, 3 mid-front-right CCW, 4 rear-right CCW,
+/// 5 front-left CCW, 6 mid-rear-left CCW, 7 mid-front-left CW, 8 mid-rear-right CW.
+inline constexpr RotorLayout<8> kPx4OctoX{
+    {{22.5, -157.5, 67.5, 157.5, -22.5, -112.5, -67.5, 112.5}}, {{1, 1, -1, -1, -1, -1, 1, 1}}};
 /// ArduPilot quad X [AP]: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW
 /// (the same numbering as PX4 quad X).
 inline constexpr RotorLayout<4> kArduPilotQuadX{{{45.0, -135.0, -45.0, 135.0}}, {{-1, -1, 1, 1}}};
@@ -90,7 +95,8 @@ RotorArray<Scalar, N> layout_rotors(const RotorLayout<N>& layout, const Scalar& 
                                     const Scalar& z = Scalar(0)) noexcept {
   using std::cos;
   using std::sin;
-  // pi to double precision; the azimuths are whole degrees, so a in radians is exact enough.
+  // pi to double precision; the azimuths are multiples of 7.5 deg, so a in radians is within
+  // an ulp of the exact angle.
   constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
   RotorArray<Scalar, N> r;
   for (std::size_t m = 0; m < static_cast<std::size_t>(N); ++m) {
