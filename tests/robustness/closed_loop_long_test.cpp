@@ -4,7 +4,8 @@
 //     (tests/robustness/closed_loop_support.hpp), with CG4 (no re-projection) and RK4
 //     (re-projected every 50 steps), in double: the rotation stays on the
 //     group, the tracking error stays bounded after the ramp, and a second run gives bitwise the
-//     same states (compared every 1e6 steps).
+//     same states over its first 1e6 steps (kDeterminismSteps: a read of uninitialised or
+//     stale memory shows within them; running the copy all the way doubled the CI step's cost).
 //   * 1e8 steps of a float closed loop (a rate loop on the thrust-level Lee 2010 vehicle, RK4)
 //     under FixedStep's default re-projection: the rotation stays far inside the on-group
 //     tolerance.
@@ -34,6 +35,7 @@ namespace {
 
 constexpr std::int64_t kQuadSteps = 10000000;
 constexpr std::int64_t kCheckEvery = 1000000;
+constexpr std::int64_t kDeterminismSteps = 1000000;
 
 template <typename State>
 bool same_bits(const State& a, const State& b) {
@@ -54,18 +56,20 @@ void quad_long_run(const char* name, int project_every, double orthogonality_bou
   for (std::int64_t n = kCheckEvery; n <= kQuadSteps; n += kCheckEvery) {
     const double t = static_cast<double>(n) * dt;
     ASSERT_EQ(a.run_to(t), Status::kOk) << name << " at step " << n;
-    ASSERT_EQ(b.run_to(t), Status::kOk) << name << " at step " << n;
-    ASSERT_TRUE(same_bits(a.state(), b.state())) << name << ": runs differ at step " << n;
+    if (n <= kDeterminismSteps) {
+      ASSERT_EQ(b.run_to(t), Status::kOk) << name << " at step " << n;
+      ASSERT_TRUE(same_bits(a.state(), b.state())) << name << ": runs differ at step " << n;
+    }
     worst_orth = std::max(worst_orth, a.orthogonality());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("[long] quad %s: %lld steps x 2 runs in %.1f s (%.2f us/step incl. controller); "
-              "max |R^T R - I| %.3e, worst tracking error after 10 s %.3e m, final %.3e m; "
-              "runs bitwise identical\n",
-              name, static_cast<long long>(a.steps()), seconds,
-              1e6 * seconds / (2.0 * static_cast<double>(a.steps())), worst_orth, a.worst_error(),
-              a.tracking_error());
+  const double steps_run = static_cast<double>(a.steps() + b.steps());
+  std::printf("[long] quad %s: %lld steps, a second run of %lld, in %.1f s (%.2f us/step incl. "
+              "controller); max |R^T R - I| %.3e, worst tracking error after 10 s %.3e m, final "
+              "%.3e m; the runs bitwise identical over the second one's steps\n",
+              name, static_cast<long long>(a.steps()), static_cast<long long>(b.steps()), seconds,
+              1e6 * seconds / steps_run, worst_orth, a.worst_error(), a.tracking_error());
   EXPECT_EQ(a.steps(), kQuadSteps);
   EXPECT_LT(worst_orth, orthogonality_bound) << name;
   EXPECT_LT(a.worst_error(), 1e-3) << name;
