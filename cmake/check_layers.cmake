@@ -17,6 +17,7 @@ set(allowed_models core lie mechanics integrate models)
 set(allowed_sensors core lie mechanics models sensors)
 set(allowed_control core lie mechanics integrate models control)
 set(allowed_analysis core lie integrate analysis)
+set(allowed_sim core lie mechanics integrate models sensors control sim)
 
 file(GLOB layer_dirs LIST_DIRECTORIES true RELATIVE ${ROOT}/include/liedyn ${ROOT}/include/liedyn/*)
 set(violations "")

@@ -98,7 +98,12 @@ using HeavyTop = EulerPoincare<SO3<S>, Inertia<SO3<S>>, UniformGravity<SO3<S>>, 
   template liedyn::Status liedyn::geometric_control<S>(                                        \
       const liedyn::SE3<S>::Element&, const liedyn::SE3<S>::Tangent&,                          \
       const liedyn::TrajectoryPoint<S>&, const liedyn::GeometricGains<S>&,                     \
-      const liedyn::GeometricControllerParams<S>&, liedyn::GeometricControlOutput<S>&) noexcept;
+      const liedyn::GeometricControllerParams<S>&, liedyn::GeometricControlOutput<S>&) noexcept;                                                                 \
+  /* sim/ */                                                                                   \
+  template class liedyn::ClosedLoop<liedyn::RK4, liedyn::Quadrotor<S>,                         \
+                                    liedyn::StateMeasurement<liedyn::Quadrotor<S>>, 4>;        \
+  template liedyn::Status liedyn::percentile_of_sorted<S>(                                     \
+      const S*, std::size_t, const S&, liedyn::PercentileMethod, S&) noexcept;
 
 LIEDYN_INSTANTIATE_ALL(double)
 #undef LIEDYN_INSTANTIATE_ALL

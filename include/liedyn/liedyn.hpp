@@ -95,3 +95,5 @@
 #include "liedyn/analysis/linearize.hpp"
 #include "liedyn/analysis/linearize_autodiff.hpp"
 #include "liedyn/analysis/trim.hpp"
+#include "liedyn/sim/closed_loop.hpp"
+#include "liedyn/sim/monte_carlo.hpp"

@@ -93,4 +93,9 @@ template Status geometric_control<float>(const SE3<float>::Element&, const SE3<f
                                          const TrajectoryPoint<float>&, const GeometricGains<float>&,
                                          const GeometricControllerParams<float>&,
                                          GeometricControlOutput<float>&) noexcept;
+// sim/: ClosedLoop<float> is left out: its CSV log formats through fprintf, whose variadic
+// arguments are doubles (the float-to-double conversions would trip the double-routine check);
+// monte_carlo.hpp's run_trials needs std::thread, which this newlib toolchain does not have (the
+// header compiles here, running every trial on the calling thread). Both are compiled in float
+// or double by tests/sim.
 }  // namespace liedyn
