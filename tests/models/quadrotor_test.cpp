@@ -20,6 +20,7 @@
 #include "liedyn/integrate/rk4.hpp"
 #include "liedyn/models/quadrotor.hpp"
 #include "liedyn/models/quadrotor_presets.hpp"
+#include "liedyn/models/rotor_layouts.hpp"
 #include "liedyn/models/wind.hpp"
 #include "support/tolerances.hpp"
 
@@ -361,6 +362,7 @@ TYPED_TEST(QuadrotorTest, BadParametersAreRejectedAndLeaveTheVehicle) {
   // Every preset validates.
   EXPECT_EQ(crazyflie2<S>().validate(), Status::kOk);
   EXPECT_EQ(hummingbird<S>().validate(), Status::kOk);
+  EXPECT_EQ(firefly<S>().validate(), Status::kOk);
   EXPECT_EQ(lee2010<S>().validate(), Status::kOk);
 }
 
@@ -489,6 +491,48 @@ TEST(QuadrotorPresets, Crazyflie2SysidNumbersMatchTheirSources) {
               u(0), c_hover, speed(c_hover));
   EXPECT_NEAR(c_hover, 37300.0, 100.0);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(u(i) / speed(c_hover), 1.0, 0.03) << i;
+}
+
+// firefly(): the hexacopter's numbers as FF writes them, a Multirotor<double, 6> that trims at
+// the symmetric hover speed sqrt(m g / (6 k_f)) with a vanishing derivative there, and spins
+// mirrored from PX4's hexa X (match_layout refuses it; the mirrored layout matches).
+TEST(QuadrotorPresets, FireflyNumbersMatchTheirSourcesAndTrim) {
+  const MultirotorParams<double, 6> ff = firefly<double>();
+  EXPECT_DOUBLE_EQ(ff.mass, 1.53);
+  EXPECT_DOUBLE_EQ(ff.inertia(0, 0), 0.0347563);
+  EXPECT_DOUBLE_EQ(ff.inertia(1, 1), 0.0458929);
+  EXPECT_DOUBLE_EQ(ff.inertia(2, 2), 0.0977);
+  for (const auto& r : ff.rotors) {
+    EXPECT_NEAR(r.position.head<2>().norm(), 0.215, 1e-12);
+    EXPECT_DOUBLE_EQ(r.position(2), -0.037);
+    EXPECT_DOUBLE_EQ(r.k_f, 8.54858e-6);
+    EXPECT_DOUBLE_EQ(r.torque_ratio(), 0.016);
+  }
+  EXPECT_DOUBLE_EQ(ff.actuator.tau_up, 0.0125);
+  EXPECT_DOUBLE_EQ(ff.actuator.tau_down, 0.025);
+  EXPECT_DOUBLE_EQ(ff.actuator.speed_max, 838.0);
+  EXPECT_DOUBLE_EQ(ff.rotor_drag.k_d, 8.06428e-5);
+  EXPECT_NEAR(ff.rotor_inertia, 1.67604e-5, 1e-10);
+
+  Multirotor<double, 6> q;
+  ASSERT_EQ((Multirotor<double, 6>::make(ff, q)), Status::kOk);
+  Multirotor<double, 6>::State y;
+  Multirotor<double, 6>::Input u;
+  ASSERT_EQ(q.hover_trim(Eigen::Vector3d(0.0, 0.0, -2.0), 0.3, y, u), Status::kOk);
+  const double W_hover = std::sqrt(ff.mass * ff.gravity / (6.0 * 8.54858e-6));
+  std::printf("[ preset ] firefly hover: %.2f rad/s a rotor (speed_max 838)\n", u(0));
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(u(i), W_hover, 1e-9 * W_hover) << i;
+  const auto dy = q.derivative(y, u, 0.0);
+  EXPECT_LT(dy.cwiseAbs().maxCoeff(), 1e-11);
+
+  MotorOrder<6> order;
+  EXPECT_EQ((match_layout<double, 6>(kPx4HexaX, ff.rotors, order)), Status::kNoSolution);
+  RotorLayout<6> mirrored = kPx4HexaX;
+  for (int& spin : mirrored.spin) spin = -spin;
+  ASSERT_EQ((match_layout<double, 6>(mirrored, ff.rotors, order)), Status::kOk);
+  // PX4 motor 1 (right) is RotorS rotor 4, motor 3 (front-left) rotor 0.
+  EXPECT_EQ(order.liedyn_of_motor[0], 4);
+  EXPECT_EQ(order.liedyn_of_motor[2], 0);
 }
 
 }  // namespace

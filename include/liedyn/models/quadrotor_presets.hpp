@@ -20,6 +20,9 @@
 ///   hummingbird()  AscTec Hummingbird as in RotorS, quad +, motors.
 ///                  [RotorS] `ethz-asl/rotors_simulator@cd813b7`,
 ///                  rotors_description/urdf/hummingbird.xacro (HB below).
+///   firefly()      AscTec Firefly hexacopter as in RotorS, 6 rotors, motors.
+///                  [RotorS] `ethz-asl/rotors_simulator@0d5209d`,
+///                  rotors_description/urdf/firefly.xacro (FF below).
 ///   lee2010()      Lee, Leok, McClamroch, "Geometric tracking control of a quadrotor UAV on
 ///                  SE(3)", CDC 2010, pp. 5420-5425, Sec. IV (p. 5424): thrust-level (no motor
 ///                  data published), ideal thrusts of either sign. The moment/thrust ratio is the
@@ -156,6 +159,52 @@ QuadrotorParams<Scalar, Actuation::kRotorSpeed, 4> hummingbird() noexcept {
   // 7.66875e-6 kg m^2 (RotorS multiplies mass and inertia by rotor_velocity_slowdown_sim = 10
   // and spins the joint 10x slower, which leaves the angular momentum unchanged).
   p.rotor_inertia = Scalar(7.66875e-6);
+  return p;
+}
+
+/// AscTec Firefly hexacopter (RotorS), the same standard as hummingbird(): the ASL's vehicle
+/// file, frame converted FLU -> FRD. Motor numbering as RotorS's motor_number (FF rotor blocks):
+/// 0 front-left CCW, 1 left CW, 2 rear-left CCW, 3 rear-right CW, 4 right CCW, 5 front-right CW
+/// (FRD azimuths -30, -90, -150, 150, 90, 30 deg). Its spins are the mirror of PX4's and
+/// ArduPilot's hexa X (kPx4HexaX has front-left CW), so match_layout(kPx4HexaX, ...) refuses
+/// this vehicle: flown by a PX4 mixer it would need its propellers reversed.
+template <typename Scalar>
+QuadrotorParams<Scalar, Actuation::kRotorSpeed, 6> firefly() noexcept {
+  QuadrotorParams<Scalar, Actuation::kRotorSpeed, 6> p;
+  // FF mass 1.5 kg (body) + 6 rotors x FF mass_rotor 0.005 kg = 1.53 kg.
+  p.mass = Scalar(1.5) + Scalar(6) * Scalar(0.005);
+  p.inertia = Eigen::Matrix<Scalar, 3, 1>(Scalar(0.0347563), Scalar(0.0458929), Scalar(0.0977))
+                  .asDiagonal();  // FF body_inertia [kg m^2] (diagonal: unchanged FLU -> FRD)
+  // FF arm_length 0.215 m, hubs at (cos30 arm, sin30 arm) with FF's cos30 = 0.866025403784,
+  // sin30 = 0.5; rotor_offset_top 0.037 m above the base (FLU +z) = FRD z = -0.037 m; FLU y -> FRD
+  // -y. FF motor_constant 8.54858e-06 N/(rad/s)^2, moment_constant 0.016 m (k_m = 0.016 k_f).
+  const Scalar arm = Scalar(0.215);
+  const Scalar c30 = Scalar(0.866025403784);
+  const Scalar s30 = Scalar(0.5);
+  const Scalar z = Scalar(-0.037);
+  const Scalar k_f = Scalar(8.54858e-6);
+  const Scalar k_m = Scalar(0.016) * k_f;
+  using V = typename Rotor<Scalar>::Vector3;
+  const Scalar cw = Scalar(1), ccw = Scalar(-1), o = Scalar(0);
+  p.rotors[0] = Rotor<Scalar>{V(c30 * arm, -s30 * arm, z), ccw, k_f, k_m};   // front_left ccw
+  p.rotors[1] = Rotor<Scalar>{V(o, -arm, z), cw, k_f, k_m};                  // left cw
+  p.rotors[2] = Rotor<Scalar>{V(-c30 * arm, -s30 * arm, z), ccw, k_f, k_m};  // back_left ccw
+  p.rotors[3] = Rotor<Scalar>{V(-c30 * arm, s30 * arm, z), cw, k_f, k_m};    // back_right cw
+  p.rotors[4] = Rotor<Scalar>{V(o, arm, z), ccw, k_f, k_m};                  // right ccw
+  p.rotors[5] = Rotor<Scalar>{V(c30 * arm, s30 * arm, z), cw, k_f, k_m};     // front_right cw
+  p.actuator.tau_up = Scalar(0.0125);   // FF time_constant_up [s]
+  p.actuator.tau_down = Scalar(0.025);  // FF time_constant_down [s]
+  p.actuator.speed_min = Scalar(0);
+  p.actuator.speed_max = Scalar(838);   // FF max_rot_velocity [rad/s]
+  // FF rotor_drag_coefficient 8.06428e-05 N/((rad/s)(m/s)), in the rotor plane only (as
+  // hummingbird()): k_z = 0. RotorS has no airframe drag.
+  p.rotor_drag.k_d = Scalar(8.06428e-5);
+  p.rotor_drag.k_z = Scalar(0);
+  p.body_drag.coefficients.setZero();
+  // Rotor inertia about the spin axis from FF's rotor cuboid, izz = m (4 r^2 + 0.015^2) / 12
+  // with radius_rotor 0.1 m, without RotorS's rotor_velocity_slowdown_sim factor (as
+  // hummingbird()): 0.005 (0.04 + 0.000225) / 12 = 1.67604e-5 kg m^2.
+  p.rotor_inertia = Scalar(0.005) * (Scalar(0.04) + Scalar(0.000225)) / Scalar(12);
   return p;
 }
 

@@ -39,8 +39,12 @@
 // std::thread exists unless the C++ library was built without threads (libstdc++ for bare-metal
 // newlib targets defines no std::thread then).
 #if defined(__GLIBCXX__) && !defined(_GLIBCXX_HAS_GTHREADS)
+/// 1 where std::thread exists; 0 on a bare-metal C++ library without threads, where
+/// run_trials() runs every trial on the calling thread.
 #define LIEDYN_HAS_THREADS 0
 #else
+/// 1 where std::thread exists; 0 on a bare-metal C++ library without threads, where
+/// run_trials() runs every trial on the calling thread.
 #define LIEDYN_HAS_THREADS 1
 #include <thread>
 #endif
