@@ -82,11 +82,11 @@ class EmbeddedRungeKutta
       constexpr double w = weight(i, j);
       if constexpr (j == first) {
         const Scalar hw = step.scaled(w);
-        out.g = Space::embedded_add(y.g, v[j], hw);
+        Space::embedded_add(y.g, v[j], hw, out.g);
         out.x = y.x + hw * k[j].template tail<Space::vector_dim>();
       } else if constexpr (!tableau_is_zero(w)) {
         const Scalar hw = step.scaled(w);
-        out.g = Space::embedded_add(out.g, v[j], hw);
+        Space::embedded_add(out.g, v[j], hw, out.g);
         out.x += hw * k[j].template tail<Space::vector_dim>();
       }
     });
@@ -100,14 +100,14 @@ class EmbeddedRungeKutta
     integrate_detail::StageArray<Element, kStages> v;  // embedded velocities G_i hat(K_i)
     Status status = step.derivative(y, step.scaled(kTab.c[0]), k[0]);
     if (!ok(status)) return status;  // k[0] unwritten
-    v[0] = Space::embedded_velocity(y.g, k[0].template head<Space::group_dim>());
+    Space::embedded_velocity(y.g, k[0].template head<Space::group_dim>(), v[0]);
     integrate_detail::static_for<kStages - 1>([&](auto I) {
       constexpr int i = decltype(I)::value + 1;
       if (!ok(status)) return;
       const State y_i = combine<i>(y, v, k, step);
       status = step.derivative(y_i, step.scaled(kTab.c[i]), k[i]);
       if (!ok(status)) return;  // k[i] unwritten
-      v[i] = Space::embedded_velocity(y_i.g, k[i].template head<Space::group_dim>());
+      Space::embedded_velocity(y_i.g, k[i].template head<Space::group_dim>(), v[i]);
     });
     if (!ok(status)) return status;
     State result = combine<kStages>(y, v, k, step);

@@ -303,12 +303,24 @@ struct SE3 {
   }
   /// g hat(xi) as an element-shaped matrix pair: (R hat(w), R v) (used by RK4).
   static Element embedded_velocity(const Element& g, const Tangent& xi) noexcept {
-    return Element{Rotation::embedded_velocity(g.R, xi.template head<3>()),
-                   g.R * xi.template tail<3>()};
+    Element d;
+    embedded_velocity_to(g, xi, d);
+    return d;
+  }
+  /// d = (R hat(w), R v) written in place (d must not be g).
+  static void embedded_velocity_to(const Element& g, const Tangent& xi, Element& d) noexcept {
+    Rotation::embedded_velocity_to(g.R, xi.template head<3>(), d.R);
+    d.p.noalias() = g.R * xi.template tail<3>();
   }
   /// (R + h dR, p + h dp), off the group.
   static Element embedded_add(const Element& g, const Element& d, const Scalar& h) noexcept {
     return Element{g.R + h * d.R, g.p + h * d.p};
+  }
+  /// out = (R + h dR, p + h dp) in place (out may be g: the sums are taken entry by entry).
+  static void embedded_axpy(const Element& g, const Element& d, const Scalar& h,
+                            Element& out) noexcept {
+    out.R = g.R + h * d.R;
+    out.p = g.p + h * d.p;
   }
   /// True when every entry of g is finite.
   static bool is_finite(const Element& g) noexcept {

@@ -277,15 +277,24 @@ struct SO3 {
   /// R hat(w): the velocity of R in the embedding R^(3x3) (used by RK4).
   static Element embedded_velocity(const Element& g, const Tangent& w) noexcept {
     Element d;
+    embedded_velocity_to(g, w, d);
+    return d;
+  }
+  /// d = R hat(w) written in place (d must not be g).
+  static void embedded_velocity_to(const Element& g, const Tangent& w, Element& d) noexcept {
     // R hat(w): column j of hat(w) is w x e_j, so column j of R hat(w) is R (w x e_j).
     d.col(0) = g.col(1) * w(2) - g.col(2) * w(1);
     d.col(1) = g.col(2) * w(0) - g.col(0) * w(2);
     d.col(2) = g.col(0) * w(1) - g.col(1) * w(0);
-    return d;
   }
   /// g + h d in the embedding (off the group).
   static Element embedded_add(const Element& g, const Element& d, const Scalar& h) noexcept {
     return g + h * d;
+  }
+  /// out = g + h d in place (out may be g: the sum is taken entry by entry).
+  static void embedded_axpy(const Element& g, const Element& d, const Scalar& h,
+                            Element& out) noexcept {
+    out = g + h * d;
   }
 
   /// I + A W + B W^2 from precomputed coefficients (shared with SE3::exp). A and B must be the

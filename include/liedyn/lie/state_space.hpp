@@ -13,7 +13,8 @@
 ///   is_valid, is_finite, project, and the embedding of RK4 (embedded_velocity, embedded_add).
 /// A group provides the definitions (compose, exp, right_jacobian_inverse, is_valid, project,
 /// embedded_velocity, embedded_add); where it also provides a fused form (right_multiply_exp,
-/// apply_right_jacobian_inverse, Coefficients shared by both, is_finite), StateSpace uses it.
+/// apply_right_jacobian_inverse, Coefficients shared by both, is_finite, embedded_axpy,
+/// embedded_velocity_to), StateSpace uses it.
 /// So a new group steps with every method by implementing the group alone, and is fast where
 /// it implements the fused members (SO3 and SE3 do).
 #pragma once
@@ -67,6 +68,23 @@ template <typename G>
 struct HasIsFinite<
     G, std::void_t<decltype(G::is_finite(std::declval<const typename G::Element&>()))>>
     : std::true_type {};
+
+// The embedding's fused forms (RK4): out = g + h d and out = g hat(u) written in place.
+template <typename G, typename = void>
+struct HasEmbeddedAxpy : std::false_type {};
+template <typename G>
+struct HasEmbeddedAxpy<G, std::void_t<decltype(G::embedded_axpy(
+                              std::declval<const typename G::Element&>(),
+                              std::declval<const typename G::Element&>(),
+                              std::declval<const typename G::Scalar&>(),
+                              std::declval<typename G::Element&>()))>> : std::true_type {};
+template <typename G, typename = void>
+struct HasEmbeddedVelocityTo : std::false_type {};
+template <typename G>
+struct HasEmbeddedVelocityTo<G, std::void_t<decltype(G::embedded_velocity_to(
+                                    std::declval<const typename G::Element&>(),
+                                    std::declval<const typename G::Tangent&>(),
+                                    std::declval<typename G::Element&>()))>> : std::true_type {};
 
 struct NoCoefficients {};
 
@@ -241,6 +259,25 @@ struct StateSpace {
   /// g + h d in the embedding, off the group (Group::embedded_add).
   static Element embedded_add(const Element& g, const Element& d, const Scalar& h) noexcept {
     return Group::embedded_add(g, d, h);
+  }
+  /// out = g + h d in the embedding, written in place (out may be g): Group::embedded_axpy
+  /// where the group has it (no temporary element), else Group::embedded_add.
+  static void embedded_add(const Element& g, const Element& d, const Scalar& h,
+                           Element& out) noexcept {
+    if constexpr (state_space_detail::HasEmbeddedAxpy<Group>::value) {
+      Group::embedded_axpy(g, d, h, out);
+    } else {
+      out = Group::embedded_add(g, d, h);
+    }
+  }
+  /// out = g hat(u), written in place (out must not be g): Group::embedded_velocity_to where
+  /// the group has it, else Group::embedded_velocity.
+  static void embedded_velocity(const Element& g, const GroupTangent& u, Element& out) noexcept {
+    if constexpr (state_space_detail::HasEmbeddedVelocityTo<Group>::value) {
+      Group::embedded_velocity_to(g, u, out);
+    } else {
+      out = Group::embedded_velocity(g, u);
+    }
   }
 };
 
