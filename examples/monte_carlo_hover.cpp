@@ -35,11 +35,12 @@
 #include "liedyn/sensors/imu_presets.hpp"
 #include "liedyn/sim/closed_loop.hpp"
 #include "liedyn/sim/monte_carlo.hpp"
+#include "turbulent_hover.hpp"
 
 namespace {
 
 using namespace liedyn;  // NOLINT(build/namespaces): example
-using Quad = ThrustQuadrotor<double, DrydenWind<double>>;
+using Quad = turbulent_hover::Quad;
 
 struct Measurements {
   // pose and velocity used as if estimated
@@ -58,30 +59,20 @@ constexpr double kStep = 1e-3;
 constexpr double kDuration = 10.0;
 
 Status fly(std::uint64_t seed, Flight& out) noexcept {
-  QuadrotorParams<double, Actuation::kRotorThrust, 4> p = lee2010<double>();
-  p.body_drag.coefficients = Eigen::Vector3d(0.1, 0.1, 0.15);
-  DrydenParams<double> dp = dryden_low_altitude(TurbulenceSeverity::kModerate, 10.0, 5.0, kStep);
-  dp.mean_wind = Eigen::Vector3d(5, 0, 0);
-  DrydenWind<double> wind;
-  Status st = DrydenWind<double>::make(dp, seed, 0, wind);
+  turbulent_hover::Setup setup;
+  Status st = turbulent_hover::make(seed, kStep, setup);
   if (!ok(st)) return st;
-  Quad quad;
-  st = Quad::make(p, wind, quad);
-  if (!ok(st)) return st;
+  const Quad& quad = setup.quad;
   Imu<double> imu;
   st = Imu<double>::make(bmi088<double>(1000.0), seed, 1, imu);
   if (!ok(st)) return st;
-  Mixer<double, 4> mixer;
-  st = make_mixer(quad.params(), mixer);
-  if (!ok(st)) return st;
-  const GeometricGains<double> gains = lee2010_gains(p.mass);
-  const GeometricControllerParams<double> cp = controller_params(p);
-  const Eigen::Vector3d target(0, 0, -10);
+  const Mixer<double, 4>& mixer = setup.mixer;
+  const GeometricGains<double>& gains = setup.gains;
+  const GeometricControllerParams<double>& cp = setup.cp;
+  const Eigen::Vector3d target = setup.target;
   const TrajectoryPoint<double> ref = hold<double>(target, 0.0);
-  Quad::State y0;
-  Quad::Input u0;
-  st = quad.hover_trim(target, 0.0, y0, u0);
-  if (!ok(st)) return st;
+  const Quad::State& y0 = setup.y0;
+  const Quad::Input& u0 = setup.u0;
   ClosedLoopConfig<double> c;
   c.step = kStep;
   c.control_period = 2e-3;

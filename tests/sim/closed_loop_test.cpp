@@ -24,6 +24,7 @@
 #include "liedyn/sensors/sample_clock.hpp"
 #include "liedyn/sim/closed_loop.hpp"
 #include "liedyn/sim/monte_carlo.hpp"
+#include "../../examples/turbulent_hover.hpp"
 
 namespace liedyn {
 namespace {
@@ -310,7 +311,7 @@ TEST(ClosedLoopLog, HeaderWithUnitsAndOneRowPerLoggedStep) {
 
 // --- the quadrotor flights ---------------------------------------------------------------------
 
-using Quad = ThrustQuadrotor<double, DrydenWind<double>>;
+using Quad = turbulent_hover::Quad;
 using QuadLoop = ClosedLoop<RK4, Quad, StateMeasurement<Quad>, 8>;
 
 struct HoverSetup {
@@ -325,29 +326,18 @@ struct HoverSetup {
 // moderate Dryden turbulence (MIL-F-8785C, W20 = 30 kt) on a 5 m/s mean wind from the south;
 // plant 1 kHz, controller 500 Hz, one plant step of command delay.
 Status make_hover(std::uint64_t seed, HoverSetup& s) noexcept {
-  QuadrotorParams<double, Actuation::kRotorThrust, 4> p = lee2010<double>();
-  p.body_drag.coefficients = Eigen::Vector3d(0.1, 0.1, 0.15);
-  DrydenParams<double> dp = dryden_low_altitude(TurbulenceSeverity::kModerate, 10.0, 5.0, 1e-3);
-  dp.mean_wind = Eigen::Vector3d(5, 0, 0);
-  DrydenWind<double> wind;
-  Status st = DrydenWind<double>::make(dp, seed, 0, wind);
+  turbulent_hover::Setup setup;
+  const Status st = turbulent_hover::make(seed, 1e-3, setup);
   if (!ok(st)) return st;
-  Quad quad;
-  st = Quad::make(p, wind, quad);
-  if (!ok(st)) return st;
-  st = make_mixer(quad.params(), s.mixer);
-  if (!ok(st)) return st;
-  s.gains = lee2010_gains(p.mass);
-  s.cp = controller_params(p);
-  Quad::State y0;
-  Quad::Input u0;
-  st = quad.hover_trim(s.target, 0.0, y0, u0);
-  if (!ok(st)) return st;
+  s.mixer = setup.mixer;
+  s.gains = setup.gains;
+  s.cp = setup.cp;
+  s.target = setup.target;
   ClosedLoopConfig<double> c;
   c.step = 1e-3;
   c.control_period = 2e-3;
   c.delay_steps = 1;
-  return QuadLoop::make(quad, c, y0, u0, s.loop);
+  return QuadLoop::make(setup.quad, c, setup.y0, setup.u0, s.loop);
 }
 
 struct HoverResult {
