@@ -252,14 +252,6 @@ struct StateSpace {
   static Element project(const Element& g) noexcept { return Group::project(g); }
 
   // ---- the embedding, for methods that step g as a matrix (RK4) ----
-  /// g hat(u), the velocity of g in the embedding (Group::embedded_velocity).
-  static Element embedded_velocity(const Element& g, const GroupTangent& u) noexcept {
-    return Group::embedded_velocity(g, u);
-  }
-  /// g + h d in the embedding, off the group (Group::embedded_add).
-  static Element embedded_add(const Element& g, const Element& d, const Scalar& h) noexcept {
-    return Group::embedded_add(g, d, h);
-  }
   /// out = g + h d in the embedding, written in place (out may be g): Group::embedded_axpy
   /// where the group has it (no temporary element), else Group::embedded_add.
   static void embedded_add(const Element& g, const Element& d, const Scalar& h,
