@@ -810,8 +810,7 @@ Figures run(Setup& s, Log&& log) noexcept {
     first = false;
     const Plant& plant = loop.system();
     if (s.imu.due(t)) {
-      ImuSample<double> is = plant.vehicle().imu(y, u, t);
-      is.specific_force += plant.contact_wrench(y).tail<3>() / mass;  // the ground's push
+      const ImuSample<double> is = plant.imu(y, u, t);  // the ground's push included
       ImuReading<double> r;
       Status si = s.imu.measure(is.angular_rate, is.specific_force, r);
       if (!ok(si)) return si;

@@ -2,7 +2,8 @@
 // with four landing-gear feet. At rest with zero thrust it stays put for 60 s (drift < 1 mm,
 // no jitter); it takes off from the pad and lands at 1 m/s without rebounding more than
 // 1 mm; friction stops a sliding vehicle at the Coulomb distance; the stated step limit holds
-// (40 % beyond it the contact chatters); no contact sequence gives a NaN; bad input is rejected.
+// (40 % beyond it the contact chatters); no contact sequence gives a NaN; bad input is rejected;
+// the wrapper's imu() includes the ground's push.
 #include "liedyn/models/ground_contact.hpp"
 
 #include <cmath>
@@ -145,6 +146,56 @@ TEST(GroundContactTest, TakeOffAndLandingAtOneMeterPerSecond) {
   EXPECT_NEAR(v_touch, 1.0, 0.02);
   EXPECT_LT(rebound, 1e-3);
   EXPECT_NEAR(y.g.p.z(), z_rest, 1e-5);
+}
+
+// The IMU on the ground (docs/sensors.md#ground-contact): settled on its feet with the rotors
+// off, the wrapper's imu() reads (0, 0, -g) like a hovering vehicle, while the vehicle's own
+// imu() reads free fall; and at a state where the feet slide and the body rotates and climbs,
+// the wrapper's specific force is v' + omega x v - g R^T e3 with v' from the wrapper's own
+// derivative (the contact included), its rate omega_B.
+TEST(GroundContactTest, ImuReadsTheGroundsPush) {
+  const Landed landed = make_landed();
+  const double h = 1e-3;
+  const double delta0 = 0.03 * 9.80665 / (4 * 100.0);
+  Quad::State y = resting_state(-0.02 + delta0 - 1e-3);
+  const Quad::Input off = Quad::Input::Zero();
+  for (int n = 0; n < 3000; ++n) {
+    Quad::State next = y;
+    ASSERT_EQ(Integrator::step(landed, y, off, n * h, h, next), Status::kOk) << n;
+    y = next;
+  }
+  const ImuSample<double> on_ground = landed.imu(y, off, 3.0);
+  const ImuSample<double> alone = landed.vehicle().imu(y, off, 3.0);
+  EXPECT_LT((on_ground.specific_force - Eigen::Vector3d(0, 0, -9.80665)).norm(), 1e-4);
+  EXPECT_LT(alone.specific_force.norm(), 1e-9);
+  EXPECT_EQ(on_ground.angular_rate, alone.angular_rate);
+
+  // Tilted 0.1 rad, sliding at (0.4, -0.2) m/s, rotating and pressing down at 0.3 m/s, rotors
+  // spinning: two feet in contact.
+  SE3<double>::Element g;
+  g.R = SO3<double>::exp(Eigen::Vector3d(0.1, 0.0, 0.0));
+  g.p = Eigen::Vector3d(0.5, -1.0, -0.02);
+  SE3<double>::Tangent xi;
+  xi << 0.3, -0.2, 0.5, 0.4, -0.2, 0.3;
+  Quad::State s = Quad::make_state(g, xi);
+  Quad::State hover;
+  Quad::Input u_hover;
+  ASSERT_EQ(landed.vehicle().hover_trim(g.p, 0.0, hover, u_hover), Status::kOk);
+  s.x.tail<4>() = 0.8 * hover.x.tail<4>();
+  int contacts = 0;
+  static_cast<void>(landed.contact_wrench(s, &contacts));
+  ASSERT_GT(contacts, 0);
+  ASSERT_LT(contacts, 4);
+  const Quad::Space::Tangent k = landed.derivative(s, u_hover, 0.0);
+  const Eigen::Vector3d v_dot = Quad::Layout::twist_rate(k).tail<3>();
+  const Eigen::Vector3d omega = xi.head<3>();
+  const Eigen::Vector3d expected =
+      v_dot + omega.cross(xi.tail<3>()) - 9.80665 * g.R.row(2).transpose();
+  const ImuSample<double> sample = landed.imu(s, u_hover, 0.0);
+  EXPECT_LE((sample.specific_force - expected).norm(), 1e-12 * expected.norm());
+  EXPECT_EQ(sample.angular_rate, omega);
+  // The contact's part is not small here: the vehicle's own reading differs.
+  EXPECT_GT((landed.vehicle().imu(s, u_hover, 0.0).specific_force - expected).norm(), 1.0);
 }
 
 // Sliding at 0.5 m/s on the pad with rotors off: Coulomb friction mu g decelerates it; it

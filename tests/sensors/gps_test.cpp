@@ -1,10 +1,15 @@
 // tests/sensors/gps_test.cpp: sensors/gps.hpp. Latency through the delay line, noise levels,
-// the fix-loss chain's outage fraction and duration, forced outages, determinism, bad input.
+// the fix-loss chain's outage fraction and duration, the correlated (Gauss-Markov) position
+// error's variance and autocorrelation, its constant-offset and off cases, forced outages,
+// determinism, bad input.
 #include "liedyn/sensors/gps.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -97,6 +102,102 @@ TEST(GpsStatsTest, NoiseLevelsAndOutageChain) {
   EXPECT_NEAR(duration / 2.0, 1.0, 0.10);
 }
 
+// The correlated error over 1e6 samples at 10 Hz (c_h = 2 m, c_v = 3 m, tau = 10 s: 1e4
+// correlation times), no white noise: the variance of each axis within 5 % of c^2 (standard
+// error about 1.4 %), the lag-1 autocorrelation within 0.002 of phi = exp(-0.01) (standard
+// error 1.4e-4), the lag-100 one (one correlation time) within 0.04 of 1/e.
+TEST(GpsStatsTest, CorrelatedErrorIsFirstOrderGaussMarkov) {
+  GpsParams<double> p;
+  p.correlated_horizontal_std = 2.0;
+  p.correlated_vertical_std = 3.0;
+  p.correlation_time = 10.0;
+  Gps<double, 4> gps;
+  ASSERT_EQ((Gps<double, 4>::make(p, 21, 3, gps)), Status::kOk);
+  constexpr int n = 1000000;
+  constexpr int lag = 100;
+  std::vector<double> north(n);
+  std::vector<double> down(n);
+  for (int k = 0; k < n; ++k) {
+    const double t = 0.1 * k;
+    ASSERT_EQ(gps.measure(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), Status::kOk);
+    GpsReading<double> r;
+    ASSERT_TRUE(gps.pop(t, r));
+    north[static_cast<std::size_t>(k)] = r.position.x();
+    down[static_cast<std::size_t>(k)] = r.position.z();
+  }
+  const auto moments = [](const std::vector<double>& x, int k, double& variance) {
+    double mean = 0;
+    for (const double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    double c0 = 0;
+    double ck = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      c0 += (x[i] - mean) * (x[i] - mean);
+      if (i + static_cast<std::size_t>(k) < x.size()) {
+        ck += (x[i] - mean) * (x[i + static_cast<std::size_t>(k)] - mean);
+      }
+    }
+    variance = c0 / static_cast<double>(x.size());
+    return ck / c0;
+  };
+  double var_n = 0;
+  double var_d = 0;
+  const double rho1 = moments(north, 1, var_n);
+  const double rho_tau = moments(north, lag, var_n);
+  const double rho1_d = moments(down, 1, var_d);
+  std::printf("GPS correlated error: std %.4f / %.4f m (expected 2 / 3), rho(1) %.5f (%.5f), "
+              "rho(tau) %.4f (%.4f)\n",
+              std::sqrt(var_n), std::sqrt(var_d), rho1, std::exp(-0.01), rho_tau,
+              std::exp(-1.0));
+  EXPECT_NEAR(var_n / 4.0, 1.0, 0.05);
+  EXPECT_NEAR(var_d / 9.0, 1.0, 0.05);
+  EXPECT_NEAR(rho1, std::exp(-0.01), 0.002);
+  EXPECT_NEAR(rho1_d, std::exp(-0.01), 0.002);
+  EXPECT_NEAR(rho_tau, std::exp(-1.0), 0.04);
+}
+
+// tau = +infinity: a constant offset, the same in every reading (and between seeds about
+// c in size); c = 0: no error, and the white noise's stream is the same as without the option.
+TYPED_TEST(GpsTypedTest, CorrelatedErrorConstantOffsetAndOff) {
+  using S = TypeParam;
+  using V = Eigen::Matrix<S, 3, 1>;
+  GpsParams<S> p;
+  p.correlated_horizontal_std = S(1.5);
+  p.correlated_vertical_std = S(2.5);
+  p.correlation_time = std::numeric_limits<S>::infinity();
+  Gps<S> gps;
+  ASSERT_EQ(Gps<S>::make(p, 4, 0, gps), Status::kOk);
+  const V offset = gps.correlated_error();
+  EXPECT_GT(offset.norm(), S(0));
+  const V truth(S(10), S(-20), S(-5));
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_EQ(gps.measure(truth, V::Zero()), Status::kOk);
+    GpsReading<S> r;
+    ASSERT_TRUE(gps.pop(S(0.1) * S(k), r));
+    EXPECT_EQ(r.position, V(truth + offset)) << k;
+  }
+  EXPECT_EQ(gps.correlated_error(), offset);
+  // Off: white noise only, bit for bit the readings of a receiver built without the fields.
+  GpsParams<S> white;
+  white.horizontal_std = S(0.7);
+  GpsParams<S> off = white;
+  off.correlation_time = S(5);  // no effect while both standard deviations are 0
+  Gps<S> a;
+  Gps<S> b;
+  ASSERT_EQ(Gps<S>::make(white, 9, 2, a), Status::kOk);
+  ASSERT_EQ(Gps<S>::make(off, 9, 2, b), Status::kOk);
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_EQ(a.measure(truth, V::Zero()), Status::kOk);
+    ASSERT_EQ(b.measure(truth, V::Zero()), Status::kOk);
+    GpsReading<S> ra;
+    GpsReading<S> rb;
+    ASSERT_TRUE(a.pop(S(0.1) * S(k), ra));
+    ASSERT_TRUE(b.pop(S(0.1) * S(k), rb));
+    EXPECT_EQ(std::memcmp(ra.position.data(), rb.position.data(), sizeof(S) * 3), 0) << k;
+  }
+  EXPECT_EQ(b.correlated_error(), V::Zero());
+}
+
 TYPED_TEST(GpsTypedTest, ForcedOutageHoldsLastFixAndStreamsStayAligned) {
   using S = TypeParam;
   using V = Eigen::Matrix<S, 3, 1>;
@@ -147,6 +248,18 @@ TYPED_TEST(GpsTypedTest, BadInputRejectedNothingChanges) {
   EXPECT_EQ(Gps<S>::make(p, 0, 0, gps), Status::kInvalidArgument);
   p = GpsParams<S>();
   p.vertical_std = std::numeric_limits<S>::quiet_NaN();
+  EXPECT_EQ(Gps<S>::make(p, 0, 0, gps), Status::kNotFinite);
+  p = GpsParams<S>();
+  p.correlated_horizontal_std = S(-1);
+  EXPECT_EQ(Gps<S>::make(p, 0, 0, gps), Status::kInvalidArgument);
+  p = GpsParams<S>();
+  p.correlation_time = S(0);
+  EXPECT_EQ(Gps<S>::make(p, 0, 0, gps), Status::kInvalidArgument);
+  p = GpsParams<S>();
+  p.correlated_vertical_std = std::numeric_limits<S>::infinity();
+  EXPECT_EQ(Gps<S>::make(p, 0, 0, gps), Status::kNotFinite);
+  p = GpsParams<S>();
+  p.correlation_time = std::numeric_limits<S>::quiet_NaN();
   EXPECT_EQ(Gps<S>::make(p, 0, 0, gps), Status::kNotFinite);
   EXPECT_EQ(gps.params().rate_hz, S(10));
   EXPECT_EQ(gps.measure(V(std::numeric_limits<S>::quiet_NaN(), S(0), S(0)), V::Zero()),

@@ -97,7 +97,8 @@ struct GeometricGains {
   /// both bounds are > 0 (+infinity allowed), feed_forward and heading_fallback are enumerators
   /// and, for kHoldHeading, 0 < heading_fallback_sine < 1.
   Status validate() const noexcept {
-    if (!k_x.allFinite() || !k_v.allFinite() || !k_R.allFinite() || !k_Omega.allFinite() ||
+    if (!liedyn::is_finite(k_x) || !liedyn::is_finite(k_v) || !liedyn::is_finite(k_R) ||
+        !liedyn::is_finite(k_Omega) ||
         is_nan(max_position_error) || is_nan(max_velocity_error) ||
         !is_finite_scalar(heading_fallback_sine)) {
       return Status::kNotFinite;
@@ -168,7 +169,7 @@ struct GeometricControllerParams {
 
   /// kNotFinite / kInvalidArgument unless mass > 0, gravity >= 0 and J finite.
   Status validate() const noexcept {
-    if (!is_finite_scalar(mass) || !inertia.allFinite() || !is_finite_scalar(gravity)) {
+    if (!is_finite_scalar(mass) || !liedyn::is_finite(inertia) || !is_finite_scalar(gravity)) {
       return Status::kNotFinite;
     }
     if (!(mass > Scalar(0)) || !(gravity >= Scalar(0))) return Status::kInvalidArgument;
@@ -294,10 +295,7 @@ Status geometric_control(const typename SE3<Scalar>::Element& g,
   if (!ok(s)) return s;
   s = params.validate();
   if (!ok(s)) return s;
-  if (!g.R.allFinite() || !g.p.allFinite() || !xi.allFinite() || !ref.position.allFinite() ||
-      !ref.velocity.allFinite() || !ref.acceleration.allFinite() || !ref.jerk.allFinite() ||
-      !ref.snap.allFinite() || !ref.b1.allFinite() || !ref.b1_dot.allFinite() ||
-      !ref.b1_ddot.allFinite()) {
+  if (!is_finite(g.R) || !is_finite(g.p) || !is_finite(xi) || !ref.is_finite()) {
     return Status::kNotFinite;
   }
   if (!SO3s::is_valid(g.R, Tolerance<Scalar>::kOnGroup)) return Status::kNotOnManifold;

@@ -100,7 +100,7 @@ class Mixer {
   ///   request, kDiverged when a finite request overflows to a non-finite output (`out`
   ///   untouched in both).
   Status mix(const Scalar& T, const Vector3& M, Output& out) const noexcept {
-    if (!is_finite_scalar(T) || !M.allFinite()) return Status::kNotFinite;
+    if (!is_finite_scalar(T) || !liedyn::is_finite(M)) return Status::kNotFinite;
     using std::sqrt;
     Output o;
     // 1. collective thrust along P e_T, clipped to the range the bounds allow.

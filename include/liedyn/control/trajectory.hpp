@@ -62,9 +62,9 @@ struct TrajectoryPoint {
 
   /// True when every entry is finite.
   bool is_finite() const noexcept {
-    return position.allFinite() && velocity.allFinite() && acceleration.allFinite() &&
-           jerk.allFinite() && snap.allFinite() && b1.allFinite() && b1_dot.allFinite() &&
-           b1_ddot.allFinite();
+    return liedyn::is_finite(position) && liedyn::is_finite(velocity) &&
+           liedyn::is_finite(acceleration) && liedyn::is_finite(jerk) && liedyn::is_finite(snap) &&
+           liedyn::is_finite(b1) && liedyn::is_finite(b1_dot) && liedyn::is_finite(b1_ddot);
   }
 
   /// The point with every entry NaN: what a trajectory returns for bad parameters or time.
@@ -160,7 +160,7 @@ struct SmoothTransfer {
 
   /// kNotFinite for a non-finite parameter, kInvalidArgument unless duration > 0.
   Status validate() const noexcept {
-    if (!start.allFinite() || !end.allFinite() || !is_finite_scalar(t0) ||
+    if (!liedyn::is_finite(start) || !liedyn::is_finite(end) || !is_finite_scalar(t0) ||
         !is_finite_scalar(duration) || !is_finite_scalar(yaw)) {
       return Status::kNotFinite;
     }
@@ -217,7 +217,7 @@ struct FigureEight {
 
   /// kNotFinite for a non-finite parameter, kInvalidArgument for a negative ramp_duration.
   Status validate() const noexcept {
-    if (!center.allFinite() || !is_finite_scalar(a_x) || !is_finite_scalar(a_y) ||
+    if (!liedyn::is_finite(center) || !is_finite_scalar(a_x) || !is_finite_scalar(a_y) ||
         !is_finite_scalar(omega) || !is_finite_scalar(t0) || !is_finite_scalar(ramp_duration) ||
         !is_finite_scalar(yaw)) {
       return Status::kNotFinite;

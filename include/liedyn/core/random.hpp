@@ -131,6 +131,17 @@ template <typename Real>
 constexpr int log_terms() noexcept {
   return std::numeric_limits<Real>::digits > 30 ? 11 : 5;
 }
+/// The series' coefficients 1 / (2k + 1), k < N, rounded to Real once at compile time (a
+/// division in the loop would cost a division per term: ten of them per double logarithm).
+template <typename Real, int N>
+struct OddReciprocals {
+  Real c[static_cast<unsigned>(N)];
+  constexpr OddReciprocals() noexcept : c{} {
+    for (int k = 0; k < N; ++k) c[k] = Real(1) / Real(2 * k + 1);
+  }
+};
+template <typename Real>
+inline constexpr OddReciprocals<Real, log_terms<Real>()> kLogSeries{};
 }  // namespace random_detail
 
 /// ln(x) for finite x > 0 from +, -, *, / only (no libm call): the same bits on every IEEE 754
@@ -158,8 +169,9 @@ Real deterministic_log(Real x) noexcept {
   const Real z = (x - Real(1)) / (x + Real(1));
   const Real z2 = z * z;
   constexpr int n = random_detail::log_terms<Real>();
-  Real sum = Real(1) / Real(2 * n - 1);
-  for (int k = n - 2; k >= 0; --k) sum = Real(1) / Real(2 * k + 1) + z2 * sum;
+  const Real* const c = random_detail::kLogSeries<Real>.c;
+  Real sum = c[n - 1];  // 1 / (2k + 1), the same roundings as dividing here
+  for (int k = n - 2; k >= 0; --k) sum = c[k] + z2 * sum;
   // ln 2 = kLn2Hi + kLn2Lo with kLn2Hi = 22713 / 2^15 (15 significant bits), so e * kLn2Hi is
   // exact in float for |e| < 2^9 and in double for |e| < 2^38 (here |e| <= 106).
   const Real kLn2Hi = Real(0.693145751953125);

@@ -39,6 +39,7 @@
 
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -167,6 +168,22 @@ class GroundContact {
     } else {
       return Status::kOk;
     }
+  }
+
+  /// What an ideal IMU at the body origin reads with the ground's push included: the
+  /// vehicle's imu() (specific force v' + omega x v - g R^T e3 and rate omega_B, body axes)
+  /// plus the linear part of the contact's twist rate I^-1 w_c, the only term the contact adds
+  /// to v' (docs/sensors.md#ground-contact). Exact for any body origin and inertia (offset
+  /// centre of mass, added mass), because I^-1 is the vehicle's own: resting on the ground,
+  /// it reads (0, 0, -g) where the vehicle's imu() alone would read free fall. Exists when
+  /// the vehicle has an imu(y, u, t) returning such a sample (the quadrotor).
+  template <typename V = Vehicle>
+  auto imu(const State& y, const Input& u, const Scalar& t) const noexcept
+      -> decltype(std::declval<const V&>().imu(y, u, t)) {
+    auto sample = vehicle_.imu(y, u, t);
+    const Tangent6 rate = vehicle_.mechanics().inertia().solve(contact_wrench(y));
+    sample.specific_force += rate.template tail<3>();
+    return sample;
   }
 
   /// The contact wrench (torque, force) in body axes at state y.

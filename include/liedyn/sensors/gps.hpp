@@ -1,19 +1,29 @@
 /// \file
 /// liedyn/sensors/gps.hpp: a GNSS receiver sampled at its own rate (5-10 Hz typically) from
-/// the true NED position and velocity, with white noise, latency and fix loss
-/// (docs/sensors.md#gps). Positions are NED [m] from the simulation's origin (no geodetic
-/// conversion).
-///   sample k at t_k:  p_k = p_n(t_k) + (s_h n1, s_h n2, s_v n3),  v_k = v_n(t_k) + (s_vh n4,
-///                     s_vh n5, s_vv n6),  n ~ N(0, I6)
+/// the true NED position and velocity, with white noise, a time-correlated position error,
+/// latency and fix loss (docs/sensors.md#gps). Positions are NED [m] from the simulation's
+/// origin (no geodetic conversion).
+///   sample k at t_k:  p_k = p_n(t_k) + b_k + (s_h n1, s_h n2, s_v n3),  v_k = v_n(t_k) +
+///                     (s_vh n4, s_vh n5, s_vv n6),  n ~ N(0, I6)
+///   b_k: a first-order Gauss-Markov position error per axis (the slowly wandering error of
+///        an unaided receiver: atmospheric delays, orbit and clock errors), stationary with
+///        standard deviations (c_h, c_h, c_v) and correlation time tau, discretised exactly
+///        at the sample period dt: b_k+1 = phi b_k + sqrt(1 - phi^2) (c_h m1, c_h m2, c_v m3),
+///        phi = exp(-dt / tau), b_0 drawn from the stationary law [Groves, "Principles of GNSS,
+///        Inertial, and Multisensor Integrated Navigation Systems", 2nd ed., 2013, Sec. 3.4.3
+///        (first-order Gauss-Markov process) and Sec. 9.4 (GNSS error sources)]. tau =
+///        +infinity gives a constant offset drawn at make(); c_h = c_v = 0 (the default) turns
+///        it off and draws nothing.
 ///   available at t_k + latency (a fixed-capacity delay line: no heap)
 ///   fix: a two-state Markov chain per sample: with fix, lost with probability
 ///        dt / mean_time_to_loss; without fix, regained with probability dt / mean_outage
 ///        (geometric sojourn times with those means, in units of dt); force_outage() imposes
 ///        an outage on top. A reading without fix has fix = false and repeats the last fixed
 ///        position and velocity (zeros before the first fix).
-/// Per sample the random stream gives one uniform (the chain) and six normals, always, so
-/// outages do not shift the noise of later samples. Not modelled: correlated (Gauss-Markov)
-/// position error, multipath, satellite geometry, the receiver's own filter.
+/// Per sample the random stream gives one uniform (the chain) and six normals, always, plus
+/// three for b_k when the correlated error is on (three more at make()), so outages do not
+/// shift the noise of later samples. Not modelled: multipath, satellite geometry, the
+/// receiver's own filter.
 #pragma once
 
 #include <cmath>
@@ -46,20 +56,30 @@ struct GpsParams {
   /// Mean outage duration [s] (>= 1 / rate_hz).
   Scalar mean_outage = Scalar(1);
   bool start_with_fix = true;  ///< fix at the first sample
+  /// Correlated position error, north and east: stationary standard deviation c_h [m] (>= 0).
+  Scalar correlated_horizontal_std = Scalar(0);
+  /// Correlated position error, down: stationary standard deviation c_v [m] (>= 0).
+  Scalar correlated_vertical_std = Scalar(0);
+  /// Correlation time tau of the correlated error [s] (> 0; +infinity: a constant offset).
+  Scalar correlation_time = Scalar(60);
 
-  /// kNotFinite for a NaN or an infinity other than mean_time_to_loss; kInvalidArgument for a
-  /// negative latency or noise, rate_hz <= 0, or a mean time shorter than one sample period.
+  /// kNotFinite for a NaN or an infinity other than mean_time_to_loss and correlation_time;
+  /// kInvalidArgument for a negative latency or noise, rate_hz <= 0, a correlation time <= 0,
+  /// or a mean time shorter than one sample period.
   Status validate() const noexcept {
     using std::isnan;
     if (!is_finite_scalar(rate_hz) || !is_finite_scalar(t0) || !is_finite_scalar(latency) ||
         !is_finite_scalar(horizontal_std) || !is_finite_scalar(vertical_std) ||
         !is_finite_scalar(horizontal_velocity_std) || !is_finite_scalar(vertical_velocity_std) ||
-        isnan(mean_time_to_loss) || !is_finite_scalar(mean_outage)) {
+        isnan(mean_time_to_loss) || !is_finite_scalar(mean_outage) ||
+        !is_finite_scalar(correlated_horizontal_std) ||
+        !is_finite_scalar(correlated_vertical_std) || isnan(correlation_time)) {
       return Status::kNotFinite;
     }
     if (!(rate_hz > Scalar(0)) || !(latency >= Scalar(0)) || !(horizontal_std >= Scalar(0)) ||
         !(vertical_std >= Scalar(0)) || !(horizontal_velocity_std >= Scalar(0)) ||
-        !(vertical_velocity_std >= Scalar(0))) {
+        !(vertical_velocity_std >= Scalar(0)) || !(correlated_horizontal_std >= Scalar(0)) ||
+        !(correlated_vertical_std >= Scalar(0)) || !(correlation_time > Scalar(0))) {
       return Status::kInvalidArgument;
     }
     const Scalar dt = Scalar(1) / rate_hz;
@@ -116,6 +136,17 @@ class Gps {
     out.count_ = 0;
     out.last_position_.setZero();
     out.last_velocity_.setZero();
+    out.correlated_ = p.correlated_horizontal_std > Scalar(0) ||
+                      p.correlated_vertical_std > Scalar(0);
+    out.error_std_ = Vector3(p.correlated_horizontal_std, p.correlated_horizontal_std,
+                             p.correlated_vertical_std);
+    // phi = exp(-dt / tau) (1 for tau = +infinity), and the stationary start b_0 ~ N(0, C).
+    out.phi_ = std::exp(-clock.period() / p.correlation_time);
+    out.drive_ = std::sqrt(Scalar(1) - out.phi_ * out.phi_);
+    out.error_.setZero();
+    if (out.correlated_) {
+      for (int i = 0; i < 3; ++i) out.error_(i) = out.error_std_(i) * out.rng_.normal();
+    }
     return Status::kOk;
   }
 
@@ -147,7 +178,7 @@ class Gps {
     r.t_available = r.t + params_.latency;
     r.fix = fix_ && !forced_outage_;
     if (r.fix) {
-      last_position_ = p_n + dp;
+      last_position_ = p_n + error_ + dp;
       last_velocity_ = v_n + dv;
     }
     r.position = last_position_;
@@ -158,6 +189,11 @@ class Gps {
     }
     queue_[static_cast<unsigned>((head_ + count_) % Capacity)] = r;
     ++count_;
+    if (correlated_) {  // b_k -> b_k+1, with or without fix
+      for (int i = 0; i < 3; ++i) {
+        error_(i) = phi_ * error_(i) + drive_ * error_std_(i) * rng_.normal();
+      }
+    }
     clock_.advance();
     return Status::kOk;
   }
@@ -178,6 +214,8 @@ class Gps {
   }
   /// Forces an outage (true) or lifts it (false), on top of the random fix loss.
   void force_outage(bool outage) noexcept { forced_outage_ = outage; }
+  /// The correlated position error b_k the next measurement will carry [m], NED.
+  const Vector3& correlated_error() const noexcept { return error_; }
   /// The fix state of the random chain (without the forced outage).
   bool chain_fix() const noexcept { return fix_; }
   /// Readings waiting in the delay line.
@@ -195,6 +233,11 @@ class Gps {
   int count_ = 0;
   Vector3 last_position_ = Vector3::Zero();
   Vector3 last_velocity_ = Vector3::Zero();
+  bool correlated_ = false;
+  Vector3 error_std_ = Vector3::Zero();  // (c_h, c_h, c_v)
+  Scalar phi_ = Scalar(1);
+  Scalar drive_ = Scalar(0);  // sqrt(1 - phi^2)
+  Vector3 error_ = Vector3::Zero();  // b_k
   Reading queue_[static_cast<std::size_t>(Capacity)];
 };
 
