@@ -1,8 +1,8 @@
 // tests/lie/project_test.cpp: SO3::project and SE3::project (include/liedyn/lie/so3.hpp, se3.hpp)
-// equal the SVD polar factor (computed here with Eigen's JacobiSVD) to rounding on drifted
-// rotations (the Newton-Schulz path) and far from the group (the SmallSvd path), return a
-// rotation for reflections, leave SE3's p alone, and give
-// an all-NaN result for a non-finite argument; float and double.
+// equal the SVD polar factor (computed here) to rounding on drifted rotations (the Newton-Schulz
+// path), take the SVD path far from the group and for reflections, leave SE3's p alone, and give
+// an all-NaN result for a non-finite argument (Eigen's SVD returns early on one without writing
+// U and V); float and double.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -62,14 +62,13 @@ TYPED_TEST(ProjectTest, NearTheGroupItEqualsTheSvdPolarFactor) {
   }
 }
 
-TYPED_TEST(ProjectTest, FarFromTheGroupItIsTheSvdPolarFactor) {
+TYPED_TEST(ProjectTest, FarFromTheGroupItIsTheSvd) {
   using S = TypeParam;
   using G = SO3<S>;
   std::mt19937 rng{kSeed + 1};
   const typename G::Element drifted =
       G::exp(typename G::Tangent(S(1), S(2), S(-0.5))) + S(0.1) * noise<S>(rng);
-  EXPECT_LE(test::relative_difference(G::project(drifted), svd_polar(drifted)),
-            16 * double(Tolerance<S>::kEps));
+  EXPECT_LE(test::relative_difference(G::project(drifted), svd_polar(drifted)), 0.0);
   // a reflection near the group: the SVD path returns a rotation
   typename G::Element reflection = G::identity();
   reflection(2, 2) = S(-1);

@@ -1,9 +1,8 @@
 /// \file
-/// liedyn/core/small_dense.hpp: Cholesky, partial-pivoting LU and one-sided Jacobi SVD
-/// factorisations of small fixed-size matrices, written as plain loops over the coefficients.
+/// liedyn/core/small_dense.hpp: Cholesky and partial-pivoting LU factorisations of small
+/// fixed-size matrices, written as plain loops over the coefficients.
 ///
-/// They replace Eigen::LLT, Eigen::LDLT, Eigen::PartialPivLU, MatrixBase::inverse() and
-/// Eigen::JacobiSVD (SO3::project's polar factor) where
+/// They replace Eigen::LLT, Eigen::LDLT, Eigen::PartialPivLU and MatrixBase::inverse() where
 /// liedyn factors a matrix of a few to a few tens of rows (an inertia, a mixer's Gram matrix,
 /// a Riccati iterate): the same algorithms (unblocked, the same pivot order), so the same
 /// results to rounding, at a fraction of the compile cost. Eigen's decompositions instantiate
@@ -18,8 +17,6 @@
 #pragma once
 
 #include <cmath>
-#include <limits>
-#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -163,145 +160,6 @@ class SmallLu {
   Matrix LU_;
   int perm_[static_cast<unsigned>(N > 0 ? N : 1)] = {};
   bool ok_ = true;
-};
-
-/// The singular value decomposition A = U diag(sigma) V^T of a real N x N matrix by one-sided
-/// (Hestenes) Jacobi rotations [Demmel & Veselic, "Jacobi's method is more accurate than QR",
-/// SIAM J. Matrix Anal. Appl. 13(4), 1204-1245, 1992, Section 4; Golub & Van Loan, "Matrix
-/// Computations", 4th ed., Algorithm 8.4.1 for the rotation]: plane rotations J of column
-/// pairs (p, q), W <- W J, V <- V J, until every pair of columns of W = A V is orthogonal to
-/// working precision, |w_p . w_q| <= eps |w_p| |w_q|. Then sigma_i = |w_i| and u_i = w_i /
-/// sigma_i. A is first scaled by the power of two nearest its largest entry (exact), so no
-/// square overflows or underflows needlessly. A column of W that is zero (a rank-deficient A)
-/// gets a unit u_i orthogonal to the others by Gram-Schmidt on the coordinate axes. The
-/// singular values are not sorted. ok() is false when A is not finite or the sweeps did not
-/// converge (U, V and sigma are then NaN). For real (arithmetic) scalars only.
-template <typename Scalar, int N>
-class SmallSvd {
-  static_assert(std::is_floating_point_v<Scalar>, "SmallSvd: a floating-point scalar");
-
- public:
-  using Matrix = Eigen::Matrix<Scalar, N, N>;  ///< The N x N matrix type.
-  using Vector = Eigen::Matrix<Scalar, N, 1>;  ///< A vector of N singular values.
-
-  /// Factors A.
-  explicit SmallSvd(const Matrix& A) noexcept {
-    using std::abs;
-    using std::sqrt;
-    const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
-    U_.setConstant(nan);
-    V_.setConstant(nan);
-    sigma_.setConstant(nan);
-    if (!is_finite(A)) return;
-    V_.setIdentity();
-    const Scalar largest = A.cwiseAbs().maxCoeff();
-    if (!(largest > Scalar(0))) {
-      U_.setIdentity();
-      sigma_.setZero();
-      ok_ = true;
-      return;
-    }
-    int exponent = 0;
-    static_cast<void>(std::frexp(largest, &exponent));
-    Matrix W;
-    for (int j = 0; j < N; ++j) {
-      for (int i = 0; i < N; ++i) W(i, j) = std::ldexp(A(i, j), -exponent);
-    }
-    const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-    // Above this |zeta|, zeta^2 would lose the 1 of 1 + zeta^2: t = 1 / (2 zeta) to rounding.
-    const Scalar big = Scalar(1) / sqrt(eps);
-    bool converged = false;
-    for (int sweep = 0; sweep < kMaxSweeps && !converged; ++sweep) {
-      converged = true;
-      for (int p = 0; p < N - 1; ++p) {
-        for (int q = p + 1; q < N; ++q) {
-          Scalar alpha(0), beta(0), gamma(0);
-          for (int i = 0; i < N; ++i) {
-            alpha += W(i, p) * W(i, p);
-            beta += W(i, q) * W(i, q);
-            gamma += W(i, p) * W(i, q);
-          }
-          if (!(abs(gamma) > eps * sqrt(alpha) * sqrt(beta))) continue;
-          converged = false;
-          const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
-          const Scalar az = abs(zeta);
-          Scalar t = az > big ? Scalar(0.5) / az : Scalar(1) / (az + sqrt(Scalar(1) + az * az));
-          if (zeta < Scalar(0)) t = -t;
-          const Scalar c = Scalar(1) / sqrt(Scalar(1) + t * t);
-          const Scalar s = c * t;
-          rotate(W, p, q, c, s);
-          rotate(V_, p, q, c, s);
-        }
-      }
-    }
-    if (!converged) {
-      V_.setConstant(nan);
-      return;
-    }
-    // Columns below this norm (after scaling, where the largest entry is in [1/2, 1)) are
-    // treated as zero: their direction is lost to underflow.
-    const Scalar tiny = std::numeric_limits<Scalar>::min() / eps;
-    bool null_column[static_cast<unsigned>(N > 0 ? N : 1)] = {};
-    for (int j = 0; j < N; ++j) {
-      const Scalar norm = W.col(j).norm();
-      null_column[j] = !(norm > tiny);
-      sigma_(j) = null_column[j] ? Scalar(0) : std::ldexp(norm, exponent);
-      if (null_column[j]) {
-        U_.col(j).setZero();
-      } else {
-        U_.col(j) = W.col(j) / norm;
-      }
-    }
-    for (int j = 0; j < N; ++j) {
-      if (!null_column[j]) continue;
-      // The coordinate axis with the largest part orthogonal to the columns found so far.
-      Vector best = Vector::Zero();
-      Scalar best_norm(-1);
-      for (int k = 0; k < N; ++k) {
-        Vector v = Vector::Unit(k);
-        for (int m = 0; m < N; ++m) {
-          if (!null_column[m]) v -= U_.col(m).dot(v) * U_.col(m);
-        }
-        const Scalar n = v.norm();
-        if (n > best_norm) {
-          best_norm = n;
-          best = v;
-        }
-      }
-      U_.col(j) = best / best_norm;
-      null_column[j] = false;
-    }
-    ok_ = true;
-  }
-
-  /// True when A was finite and the sweeps converged.
-  bool ok() const noexcept { return ok_; }
-  /// U (orthogonal; columns in the order of singularValues()).
-  const Matrix& matrixU() const noexcept { return U_; }
-  /// V (orthogonal, a product of plane rotations: det V = 1).
-  const Matrix& matrixV() const noexcept { return V_; }
-  /// The singular values sigma_i >= 0, unsorted (column i of U and of V belongs to sigma_i).
-  const Vector& singularValues() const noexcept { return sigma_; }
-
- private:
-  // Cyclic one-sided Jacobi converges quadratically once the columns are nearly orthogonal;
-  // a 3 x 3 needs about 4 to 6 sweeps in double.
-  static constexpr int kMaxSweeps = 64;
-
-  // Columns (p, q) of M times the rotation [c s; -s c].
-  static void rotate(Matrix& M, int p, int q, const Scalar& c, const Scalar& s) noexcept {
-    for (int i = 0; i < N; ++i) {
-      const Scalar mp = M(i, p);
-      const Scalar mq = M(i, q);
-      M(i, p) = c * mp - s * mq;
-      M(i, q) = s * mp + c * mq;
-    }
-  }
-
-  Matrix U_;
-  Matrix V_;
-  Vector sigma_;
-  bool ok_ = false;
 };
 
 }  // namespace liedyn

@@ -23,9 +23,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "liedyn/core/finite.hpp"
-#include "liedyn/core/small_dense.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/coefficients.hpp"
 
@@ -219,14 +219,12 @@ struct SO3 {
   }
 
   /// The rotation nearest to `near` in the Frobenius norm, the polar factor U diag(1, 1,
-  /// det(U V^T)) V^T of an SVD (singular values in decreasing order; for a rank-deficient
-  /// matrix, one of its nearest rotations). The SVD is SmallSvd (core/small_dense.hpp), one-
-  /// sided Jacobi, which costs a fraction of Eigen::JacobiSVD's compile time.
+  /// det(U V^T)) V^T of an SVD (for a rank-deficient matrix, one of its nearest rotations).
   /// Near the group (max |R^T R - I| <= sqrt(eps), det R > 0) one Newton-Schulz step of the
   /// polar iteration, R <- R - R E / 2 with E = R^T R - I, gives the same result to rounding
   /// (its error is (3/2) |E|^2 + O(|E|^3) [Higham08, §8.3, Eq. 8.20]) with two 3x3 products
   /// instead of an SVD; farther away, the SVD. A non-finite argument gives an all-NaN result
-  /// (checked before the SVD). [Higham08] N. J.
+  /// (never an unwritten one: Eigen's SVD returns early on non-finite input). [Higham08] N. J.
   /// Higham, "Functions of Matrices", SIAM 2008, Chapter 8.
   static Element project(const Element& near) noexcept {
     if (!is_finite(near)) return Element::Constant(std::numeric_limits<Real>::quiet_NaN());
@@ -237,16 +235,13 @@ struct SO3 {
       return near - Scalar(0.5) * (near * E);
     }
     if constexpr (std::is_arithmetic_v<Scalar>) {
-      const SmallSvd<Scalar, 3> svd(near);
-      if (!svd.ok()) return Element::Constant(std::numeric_limits<Real>::quiet_NaN());
-      Element U = svd.matrixU();
-      const Element& V = svd.matrixV();
-      if ((U * V.transpose()).determinant() < Scalar(0)) {
-        // det(U V^T) = -1: flip the column of the smallest singular value.
-        int smallest = 0;
-        svd.singularValues().minCoeff(&smallest);
-        U.col(smallest) = -U.col(smallest);
+      const Eigen::JacobiSVD<Element> svd(near, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      if (svd.info() != Eigen::Success) {
+        return Element::Constant(std::numeric_limits<Real>::quiet_NaN());
       }
+      Element U = svd.matrixU();
+      const Element V = svd.matrixV();
+      if ((U * V.transpose()).determinant() < Scalar(0)) U.col(2) = -U.col(2);
       return U * V.transpose();
     } else {
       // At a scalar such as an autodiff one (Eigen's SVD needs a plain real): Newton's polar
