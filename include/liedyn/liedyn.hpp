@@ -60,6 +60,7 @@
 #include "liedyn/models/dryden.hpp"
 #include "liedyn/models/ground_contact.hpp"
 #include "liedyn/models/gust.hpp"
+#include "liedyn/models/ideal_imu.hpp"
 #include "liedyn/models/motor.hpp"
 #include "liedyn/models/quadrotor.hpp"
 #include "liedyn/models/quadrotor_loads.hpp"

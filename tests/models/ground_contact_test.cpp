@@ -356,6 +356,16 @@ TEST(GroundContactAirshipTest, AirshipRestsOnHullPoints) {
   EXPECT_LT(y.g.p.head<2>().norm(), 1e-3);
   EXPECT_GT(y.g.p.z(), -0.6);  // resting on (in) the ground, not floating off
   EXPECT_LT(y.x.head<6>().norm(), 1e-6);
+  // The IMU on the ground (docs/sensors.md#ground-contact): moored at rest, the wrapper reads
+  // -R^T g0 e3 (the points hold it pitched by about 1 mrad); the airship's own imu() adds the
+  // free sink of its 10 N of excess weight.
+  const Eigen::Vector3d rest_reading = -(y.g.R.transpose() * Eigen::Vector3d(0, 0, 9.80665));
+  const ImuSample<double> on_ground = moored.imu(y, u, 20.0);
+  const ImuSample<double> alone = moored.vehicle().imu(y, u, 20.0);
+  const double sink = moored.vehicle().derivative(y, u, 20.0)(11);
+  EXPECT_LT((on_ground.specific_force - rest_reading).norm(), 1e-6);
+  EXPECT_NEAR(alone.specific_force.z(), sink + rest_reading.z(), 1e-9);
+  EXPECT_GT(sink, 1e-3);
 }
 
 }  // namespace

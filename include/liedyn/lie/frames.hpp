@@ -213,7 +213,7 @@ typename SE3<Scalar>::Tangent convert_wrench(BodyFrame to, BodyFrame from,
 }
 
 /// An IMU sample (any struct with Vector3 members `specific_force` and `angular_rate`, such as
-/// models/quadrotor.hpp's ImuSample), from body frame `from` to `to`, exact.
+/// models/ideal_imu.hpp's ImuSample), from body frame `from` to `to`, exact.
 template <typename Imu>
 Imu convert_imu(BodyFrame to, BodyFrame from, const Imu& s) noexcept {
   Imu out = s;

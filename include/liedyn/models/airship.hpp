@@ -77,6 +77,7 @@
 #include "liedyn/models/airship_aero.hpp"
 #include "liedyn/models/atmosphere.hpp"
 #include "liedyn/models/atmospheric_buoyancy.hpp"
+#include "liedyn/models/ideal_imu.hpp"
 #include "liedyn/models/wind.hpp"
 
 namespace liedyn {
@@ -356,6 +357,17 @@ class Airship {
     servo_rate(kElevator) = (clip(u.elevator, params_.actuators.elevator_limit) - elevator(y)) / Ts;
     servo_rate(kRudder) = (clip(u.rudder, params_.actuators.rudder_limit) - rudder(y)) / Ts;
     return Layout::derivative(xi, xi_dot, servo_rate);
+  }
+  /// What an ideal IMU at the centre of volume (the body origin) reads: specific force
+  /// v' + omega x v - R^T g0 e3 with v' from derivative() (added mass, the offset centre of
+  /// mass, buoyancy, aerodynamics and wind all in it) and angular rate omega_B, body axes
+  /// (models/ideal_imu.hpp). Floating at neutral buoyancy and at rest it reads (0, 0, -g0).
+  ImuSample<Scalar> imu(const State& y, const Input& u, const Scalar& t) const noexcept {
+    const Tangent xi = twist(y);
+    const typename Space::Tangent k = derivative(y, u, t);
+    const Tangent xi_dot = Layout::twist_rate(k);
+    // The gravity make() gives the mechanics: standard gravity g0 e3 (NED).
+    return ideal_imu_sample<Scalar>(xi, xi_dot, y.g.R, ned_gravity<Scalar>());
   }
   /// kNotFinite for a non-finite command, else kOk (limits are applied by clipping, not
   /// rejected).

@@ -176,7 +176,7 @@ class GroundContact {
   /// to v' (docs/sensors.md#ground-contact). Exact for any body origin and inertia (offset
   /// centre of mass, added mass), because I^-1 is the vehicle's own: resting on the ground,
   /// it reads (0, 0, -g) where the vehicle's imu() alone would read free fall. Exists when
-  /// the vehicle has an imu(y, u, t) returning such a sample (the quadrotor).
+  /// the vehicle has an imu(y, u, t) returning such a sample (the quadrotor, the airship).
   template <typename V = Vehicle>
   auto imu(const State& y, const Input& u, const Scalar& t) const noexcept
       -> decltype(std::declval<const V&>().imu(y, u, t)) {

@@ -39,6 +39,7 @@
 #include "liedyn/mechanics/gravity.hpp"
 #include "liedyn/mechanics/state_views.hpp"
 #include "liedyn/models/body_drag.hpp"
+#include "liedyn/models/ideal_imu.hpp"
 #include "liedyn/models/motor.hpp"
 #include "liedyn/models/quadrotor_loads.hpp"
 #include "liedyn/models/rotor.hpp"
@@ -143,13 +144,6 @@ void rotor_thrust_bounds(const QuadrotorParams<Scalar, A, N>& p,
     }
   }
 }
-
-/// An IMU sample: specific force (non-gravitational force / m) and angular rate, body axes.
-template <typename Scalar>
-struct ImuSample {
-  Eigen::Matrix<Scalar, 3, 1> specific_force;  ///< FRD [m/s^2]; (0, 0, -g) in hover
-  Eigen::Matrix<Scalar, 3, 1> angular_rate;    ///< omega_B, FRD [rad/s]
-};
 
 /// The quadrotor (docs/theory.md#quadrotor) as a System: EulerPoincare on SE(3), body origin at
 /// the centre of mass, world frame NED (gravity +g e3), body frame FRD, plus the motor states.
@@ -319,14 +313,12 @@ class Quadrotor {
 
   // ---- outputs ----
   /// Specific force (v' + omega x v - g R^T e3 = non-gravitational force / m) and angular rate,
-  /// body axes: what an ideal IMU at the centre of mass reads.
+  /// body axes: what an ideal IMU at the centre of mass reads (models/ideal_imu.hpp).
   ImuSample<Scalar> imu(const State& y, const Input& u, const Scalar& t) const noexcept {
     const Tangent xi = twist(y);
     const Tangent xi_dot = mechanics_.acceleration(y.g, xi, load_input(y, u), t);
-    const Vector3 omega = Group::angular(xi);
-    const Vector3 gravity_b = params_.gravity * y.g.R.row(2).transpose();  // g R^T e3
-    return ImuSample<Scalar>{
-        Vector3(Group::linear(xi_dot) + omega.cross(Group::linear(xi)) - gravity_b), omega};
+    return ideal_imu_sample<Scalar>(xi, xi_dot, y.g.R,
+                                    Vector3(Scalar(0), Scalar(0), params_.gravity));
   }
   /// Kinetic plus potential energy K + Pi [J] (Pi = -m g e3 . p: zero at p_z = 0), from the
   /// mechanics (EulerPoincare::energy).
