@@ -2,9 +2,9 @@
 // scenario tests a user can copy (docs/simulation.md#take-off-waypoints-and-landing): the Lee
 // 2010 quadrotor on landing gear, the geometric controller at 250 Hz flying from the example's
 // sensor-fed estimator (BMI088-class IMU, GPS, barometer, magnetometer), moderate Dryden
-// turbulence, RK4 at 1 kHz through ClosedLoop. Seed 1 throughout; every bound is the figure
-// measured for seed 1 (printed by the tests and by examples/takeoff_waypoints) with a margin,
-// tight enough that a broken estimator, controller, sequencer or contact fails it:
+// turbulence, RK4 at 1 kHz through ClosedLoop. Seed 1 in tests 1-5; every bound there is the
+// figure measured for seed 1 (printed by the tests and by examples/takeoff_waypoints) with a
+// margin, tight enough that a broken estimator, controller, sequencer or contact fails it:
 //   1. take-off and landing: 95 % of 5 m within 5.5 s of arming (measured 4.23 s), waypoint
 //      tracking within 0.8 m (0.514 m), touchdown at 0.3..0.7 m/s (0.500 m/s: the commanded
 //      0.5 m/s), bounce <= 5 mm (1.88 mm), motors off within 2 s of touchdown (1.2 s), then at
@@ -15,11 +15,18 @@
 //   3. a 1 m step in x from hover (calm air, RTK-grade GPS): 10-90 % rise 0.8..2 s (1.33 s),
 //      overshoot <= 15 % (7.7 %), inside +-10 % after 3 s (1.73 s), within 5 cm at 8 s (2.1 cm);
 //   4. determinism: one seed, the same bits twice; another seed, other bits;
-//   5. bad input: a NaN sample or a bad configuration gets a Status, the estimator untouched.
+//   5. bad input: a NaN sample or a bad configuration gets a Status, the estimator untouched;
+//   6. seeds 2..11 (other turbulence and sensor noise): every mission completes, with bounds
+//      set from the spread measured over seeds 1..12 with a margin: take-off 3.70..4.25 s,
+//      touchdown 0.38..0.57 m/s, bounce <= 2.2 mm, estimator RMS <= 0.34 m and 2.6 deg,
+//      landing <= 1.16 m from the pad, creep <= 13.7 mm; waypoint tracking max 0.47..2.07 m
+//      (seed 11), so every seed within 2.5 m and the median of the ten within 1.2 m.
 // No heap allocation in any flight.
 #include "../../examples/takeoff_waypoints.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -75,6 +82,43 @@ TEST(TakeoffWaypoints, TakesOffFliesTheWaypointsAndLandsSoftly) {
   EXPECT_LT(r.ground_creep, 0.02);
   EXPECT_LT(std::fabs(r.final_height_error), 1e-3);
   EXPECT_LT(r.landing_offset, 1.0);
+}
+
+// Test 6 of the file comment: ten more seeds.
+TEST(TakeoffWaypoints, TenOtherSeedsFlyTheMission) {
+  double tracking[10];
+  for (int k = 0; k < 10; ++k) {
+    const std::uint64_t seed = static_cast<std::uint64_t>(2 + k);
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    tw::Setup s;
+    ASSERT_EQ(tw::make(seed, tw::Options(), s), Status::kOk);
+    const tw::Figures r = run_no_heap(s, [](const tw::Sample&) noexcept {});
+    std::printf("seed %d: take-off %.2f s, tracking max %.3f m, estimator %.3f m / %.2f deg, "
+                "touchdown %.3f m/s, bounce %.2f mm, %.2f m from the pad\n",
+                2 + k, r.takeoff_time, r.max_tracking_error, r.est_position_rms,
+                r.est_attitude_rms * kDeg, r.touchdown_speed, 1e3 * r.max_bounce,
+                r.landing_offset);
+    ASSERT_EQ(r.status, Status::kOk);
+    EXPECT_EQ(r.final_phase, static_cast<int>(tw::Phase::kLanded));
+    EXPECT_LT(r.liftoff_time, 1.0);
+    EXPECT_LT(r.takeoff_time, 5.5);
+    EXPECT_LT(r.max_tracking_error, 2.5);
+    EXPECT_LT(r.est_position_rms, 0.45);
+    EXPECT_LT(r.est_attitude_rms * kDeg, 3.5);
+    EXPECT_GT(r.touchdown_speed, 0.3);
+    EXPECT_LT(r.touchdown_speed, 0.7);
+    EXPECT_LT(r.max_bounce, 5e-3);
+    EXPECT_LT(r.motors_off_time - r.touchdown_time, 2.0);
+    EXPECT_LT(r.final_speed, 0.02);
+    EXPECT_LT(r.ground_creep, 0.02);
+    EXPECT_LT(std::fabs(r.final_height_error), 1e-3);
+    EXPECT_LT(r.landing_offset, 1.5);
+    tracking[k] = r.max_tracking_error;
+  }
+  std::sort(tracking, tracking + 10);
+  const double median = 0.5 * (tracking[4] + tracking[5]);
+  std::printf("tracking max over seeds 2..11: median %.3f m, worst %.3f m\n", median, tracking[9]);
+  EXPECT_LT(median, 1.2);
 }
 
 TEST(TakeoffWaypoints, EstimatorConvergesOnThePadFromAWrongStart) {
