@@ -136,16 +136,12 @@ class Gps {
     out.count_ = 0;
     out.last_position_.setZero();
     out.last_velocity_.setZero();
-    out.correlated_ = p.correlated_horizontal_std > Scalar(0) ||
-                      p.correlated_vertical_std > Scalar(0);
-    out.error_std_ = Vector3(p.correlated_horizontal_std, p.correlated_horizontal_std,
-                             p.correlated_vertical_std);
     // phi = exp(-dt / tau) (1 for tau = +infinity), and the stationary start b_0 ~ N(0, C).
     out.phi_ = std::exp(-clock.period() / p.correlation_time);
     out.drive_ = std::sqrt(Scalar(1) - out.phi_ * out.phi_);
     out.error_.setZero();
-    if (out.correlated_) {
-      for (int i = 0; i < 3; ++i) out.error_(i) = out.error_std_(i) * out.rng_.normal();
+    if (out.correlated()) {
+      for (int i = 0; i < 3; ++i) out.error_(i) = out.error_std(i) * out.rng_.normal();
     }
     return Status::kOk;
   }
@@ -189,9 +185,9 @@ class Gps {
     }
     queue_[static_cast<unsigned>((head_ + count_) % Capacity)] = r;
     ++count_;
-    if (correlated_) {  // b_k -> b_k+1, with or without fix
+    if (correlated()) {  // b_k -> b_k+1, with or without fix
       for (int i = 0; i < 3; ++i) {
-        error_(i) = phi_ * error_(i) + drive_ * error_std_(i) * rng_.normal();
+        error_(i) = phi_ * error_(i) + drive_ * error_std(i) * rng_.normal();
       }
     }
     clock_.advance();
@@ -224,6 +220,16 @@ class Gps {
   const Params& params() const noexcept { return params_; }
 
  private:
+  // True when the correlated error is on (a standard deviation above 0).
+  bool correlated() const noexcept {
+    return params_.correlated_horizontal_std > Scalar(0) ||
+           params_.correlated_vertical_std > Scalar(0);
+  }
+  // The correlated error's standard deviation on axis i: c_h north and east, c_v down.
+  const Scalar& error_std(int i) const noexcept {
+    return i < 2 ? params_.correlated_horizontal_std : params_.correlated_vertical_std;
+  }
+
   Params params_{};
   SampleClock<Scalar> clock_{};
   RandomStream<Scalar> rng_{};
@@ -233,8 +239,6 @@ class Gps {
   int count_ = 0;
   Vector3 last_position_ = Vector3::Zero();
   Vector3 last_velocity_ = Vector3::Zero();
-  bool correlated_ = false;
-  Vector3 error_std_ = Vector3::Zero();  // (c_h, c_h, c_v)
   Scalar phi_ = Scalar(1);
   Scalar drive_ = Scalar(0);  // sqrt(1 - phi^2)
   Vector3 error_ = Vector3::Zero();  // b_k
