@@ -57,6 +57,32 @@ bool same_bits(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
+// The bounds that differ between seed 1 and the other seeds (file comment, tests 1 and 6).
+struct MissionBounds {
+  double max_tracking_error;  // [m]
+  double est_position_rms;    // [m]
+  double est_attitude_rms;    // [deg]
+  double landing_offset;      // [m]
+};
+
+// The mission's checks, shared by tests 1 and 6; the caller has asserted r.status == kOk.
+void expect_mission(const tw::Figures& r, const MissionBounds& b) {
+  EXPECT_EQ(r.final_phase, static_cast<int>(tw::Phase::kLanded));
+  EXPECT_LT(r.liftoff_time, 1.0);
+  EXPECT_LT(r.takeoff_time, 5.5);
+  EXPECT_LT(r.max_tracking_error, b.max_tracking_error);
+  EXPECT_LT(r.est_position_rms, b.est_position_rms);
+  EXPECT_LT(r.est_attitude_rms * kDeg, b.est_attitude_rms);
+  EXPECT_GT(r.touchdown_speed, 0.3);
+  EXPECT_LT(r.touchdown_speed, 0.7);
+  EXPECT_LT(r.max_bounce, 5e-3);
+  EXPECT_LT(r.motors_off_time - r.touchdown_time, 2.0);
+  EXPECT_LT(r.final_speed, 0.02);
+  EXPECT_LT(r.ground_creep, 0.02);
+  EXPECT_LT(std::fabs(r.final_height_error), 1e-3);
+  EXPECT_LT(r.landing_offset, b.landing_offset);
+}
+
 TEST(TakeoffWaypoints, TakesOffFliesTheWaypointsAndLandsSoftly) {
   tw::Setup s;
   ASSERT_EQ(tw::make(1, tw::Options(), s), Status::kOk);
@@ -68,20 +94,7 @@ TEST(TakeoffWaypoints, TakesOffFliesTheWaypointsAndLandsSoftly) {
               r.motors_off_time - r.touchdown_time, r.final_speed, 1e3 * r.ground_creep,
               1e3 * r.final_height_error);
   ASSERT_EQ(r.status, Status::kOk);
-  EXPECT_LT(r.liftoff_time, 1.0);
-  EXPECT_LT(r.takeoff_time, 5.5);
-  EXPECT_LT(r.max_tracking_error, 0.8);
-  EXPECT_LT(r.est_position_rms, 0.3);
-  EXPECT_LT(r.est_attitude_rms * kDeg, 2.0);
-  EXPECT_GT(r.touchdown_speed, 0.3);
-  EXPECT_LT(r.touchdown_speed, 0.7);
-  EXPECT_LT(r.max_bounce, 5e-3);
-  EXPECT_EQ(r.final_phase, static_cast<int>(tw::Phase::kLanded));
-  EXPECT_LT(r.motors_off_time - r.touchdown_time, 2.0);
-  EXPECT_LT(r.final_speed, 0.02);
-  EXPECT_LT(r.ground_creep, 0.02);
-  EXPECT_LT(std::fabs(r.final_height_error), 1e-3);
-  EXPECT_LT(r.landing_offset, 1.0);
+  expect_mission(r, MissionBounds{0.8, 0.3, 2.0, 1.0});
 }
 
 // Test 6 of the file comment: ten more seeds.
@@ -99,20 +112,7 @@ TEST(TakeoffWaypoints, TenOtherSeedsFlyTheMission) {
                 r.est_attitude_rms * kDeg, r.touchdown_speed, 1e3 * r.max_bounce,
                 r.landing_offset);
     ASSERT_EQ(r.status, Status::kOk);
-    EXPECT_EQ(r.final_phase, static_cast<int>(tw::Phase::kLanded));
-    EXPECT_LT(r.liftoff_time, 1.0);
-    EXPECT_LT(r.takeoff_time, 5.5);
-    EXPECT_LT(r.max_tracking_error, 2.5);
-    EXPECT_LT(r.est_position_rms, 0.45);
-    EXPECT_LT(r.est_attitude_rms * kDeg, 3.5);
-    EXPECT_GT(r.touchdown_speed, 0.3);
-    EXPECT_LT(r.touchdown_speed, 0.7);
-    EXPECT_LT(r.max_bounce, 5e-3);
-    EXPECT_LT(r.motors_off_time - r.touchdown_time, 2.0);
-    EXPECT_LT(r.final_speed, 0.02);
-    EXPECT_LT(r.ground_creep, 0.02);
-    EXPECT_LT(std::fabs(r.final_height_error), 1e-3);
-    EXPECT_LT(r.landing_offset, 1.5);
+    expect_mission(r, MissionBounds{2.5, 0.45, 3.5, 1.5});
     tracking[k] = r.max_tracking_error;
   }
   std::sort(tracking, tracking + 10);
