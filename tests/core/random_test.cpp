@@ -1,6 +1,6 @@
 // tests/core/random_test.cpp: core/random.hpp. Known answers of SplitMix64 and xoshiro256++,
-// stream independence, the polar normal deviates' moments, deterministic_log against std::log,
-// and bit-exact normal sequences (checksums from an independent Python re-implementation).
+// stream independence, the polar normal deviates' moments, deterministic_log against std::log
+// and against its exponent reduction by halving, and bit-exact normal sequences (checksums from an independent Python re-implementation).
 #include "liedyn/core/random.hpp"
 
 #include <cmath>
@@ -131,6 +131,54 @@ TYPED_TEST(RandomMomentsTest, DeterministicLogMatchesStdLog) {
   }
   EXPECT_LE(std::abs(deterministic_log(Real(1))), Real(0));
   EXPECT_NEAR(deterministic_log(Real(2)), Real(0.69314718055994530942), Real(2) * eps);
+}
+
+// The reduction x = m 2^e, m in [sqrt(1/2), sqrt(2)), read from the exponent bits, against the
+// loop that halves or doubles x until it lies there, then the same series: the same bits, over
+// 10^6 arguments from 2^-120 to 2^60 (below 2^-126 a float is subnormal: it takes the loop, as
+// do the subnormals listed after it).
+template <typename Real>
+Real log_by_halving(Real x) {
+  int e = 0;
+  while (x >= Real(1.41421356237309504880)) {
+    x *= Real(0.5);
+    ++e;
+  }
+  while (x < Real(0.70710678118654752440)) {
+    x *= Real(2);
+    --e;
+  }
+  const Real z = (x - Real(1)) / (x + Real(1));
+  const Real z2 = z * z;
+  constexpr int n = random_detail::log_terms<Real>();
+  const Real* const c = random_detail::kLogSeries<Real>.c;
+  Real sum = c[n - 1];
+  for (int k = n - 2; k >= 0; --k) sum = c[k] + z2 * sum;
+  const Real fe = Real(e);
+  return (fe * Real(0.693145751953125) + Real(2) * z * sum) + fe * Real(1.42860682030941723212e-06);
+}
+
+TYPED_TEST(RandomMomentsTest, DeterministicLogReductionIsTheHalvingLoops) {
+  using Real = TypeParam;
+  RandomStream<Real> rng(9, 0);
+  int differ = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    const int k = static_cast<int>(rng.uniform() * Real(180)) - 120;
+    const Real x = std::ldexp(Real(1) + rng.uniform(), k);
+    const Real a = deterministic_log(x);
+    const Real b = log_by_halving(x);
+    differ += std::memcmp(&a, &b, sizeof a) != 0 ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0);
+  const Real tiny[] = {std::numeric_limits<Real>::denorm_min(),
+                       std::numeric_limits<Real>::min() / Real(3),
+                       std::numeric_limits<Real>::min(), Real(1), std::nextafter(Real(1), Real(0)),
+                       Real(1.41421356237309504880), std::nextafter(Real(1.41421356237309504880), Real(0))};
+  for (const Real x : tiny) {
+    const Real a = deterministic_log(x);
+    const Real b = log_by_halving(x);
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << x;
+  }
 }
 
 // FNV-1a over the bits of the first 1000 normal deviates of RandomStream(7, 0); the expected

@@ -35,6 +35,7 @@
 
 #include "liedyn/control/trajectory.hpp"
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/flatten.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/se3.hpp"
@@ -103,8 +104,8 @@ struct GeometricGains {
         is_nan(max_velocity_error) || !is_finite_scalar(heading_fallback_sine)) {
       return Status::kNotFinite;
     }
-    if (!(k_x.minCoeff() > Scalar(0)) || !(k_v.minCoeff() > Scalar(0)) ||
-        !(k_R.minCoeff() > Scalar(0)) || !(k_Omega.minCoeff() > Scalar(0))) {
+    // The twelve gains are finite here, so their least is > 0 exactly when each is.
+    if (!(k_x.cwiseMin(k_v).cwiseMin(k_R).cwiseMin(k_Omega).minCoeff() > Scalar(0))) {
       return Status::kInvalidArgument;
     }
     if (!(max_position_error > Scalar(0)) || !(max_velocity_error > Scalar(0))) {
@@ -275,13 +276,27 @@ Scalar robust_norm(const Eigen::Matrix<Scalar, 3, 1>& x) noexcept {
   return m * (x / m).norm();
 }
 
-/// The error e with its derivatives e', e'' as the controller uses it: unchanged while |e| <=
-/// limit, else limit * e / |e| with the derivatives of that (GeometricGains::max_position_error).
+/// The clipped branch of bounded_error(): limit * e / |e| with its two derivatives.
 template <typename Scalar>
-void bounded_error(const Scalar& limit, const Eigen::Matrix<Scalar, 3, 1>& e,
+void clipped_error(const Scalar& limit, const Eigen::Matrix<Scalar, 3, 1>& e,
                    const Eigen::Matrix<Scalar, 3, 1>& e1, const Eigen::Matrix<Scalar, 3, 1>& e2,
                    Eigen::Matrix<Scalar, 3, 1>& out, Eigen::Matrix<Scalar, 3, 1>& out1,
                    Eigen::Matrix<Scalar, 3, 1>& out2) noexcept {
+  unit_derivatives<Scalar>(e, e1, e2, out, out1, out2);
+  out *= limit;
+  out1 *= limit;
+  out2 *= limit;
+}
+
+/// The error e with its derivatives e', e'' as the controller uses it: unchanged while |e| <=
+/// limit, else limit * e / |e| with the derivatives of that (GeometricGains::max_position_error).
+/// The unchanged case (always, with the default bound +inf) is a copy the caller inlines.
+template <typename Scalar>
+inline void bounded_error(const Scalar& limit, const Eigen::Matrix<Scalar, 3, 1>& e,
+                          const Eigen::Matrix<Scalar, 3, 1>& e1,
+                          const Eigen::Matrix<Scalar, 3, 1>& e2, Eigen::Matrix<Scalar, 3, 1>& out,
+                          Eigen::Matrix<Scalar, 3, 1>& out1,
+                          Eigen::Matrix<Scalar, 3, 1>& out2) noexcept {
   // No bound (+inf, the default; GeometricGains::validate() rejects NaN): e unchanged, as the
   // test below would find, without its norm.
   if (!is_finite_scalar(limit) || !(robust_norm(e) > limit)) {
@@ -290,29 +305,16 @@ void bounded_error(const Scalar& limit, const Eigen::Matrix<Scalar, 3, 1>& e,
     out2 = e2;
     return;
   }
-  unit_derivatives<Scalar>(e, e1, e2, out, out1, out2);
-  out *= limit;
-  out1 *= limit;
-  out2 *= limit;
+  clipped_error<Scalar>(limit, e, e1, e2, out, out1, out2);
 }
-}  // namespace geometric_detail
 
-/// The geometric controller at pose g (R = R_WB, p NED [m]) and body twist xi = (W, v)
-/// [rad/s, m/s] (angular first, body FRD axes) tracking `ref`. Writes `out` and returns kOk;
-/// the Status of gains.validate() or params.validate() (kNotFinite, kInvalidArgument for bad
-/// gains or params), kNotFinite for non-finite inputs, kNotOnManifold when R is off SO(3) by more
-/// than Tolerance<Scalar>::kOnGroup (as a step's entry check), kNearSingular when the commanded
-/// force A vanishes (|A| <= sqrt(eps) m g: no thrust direction) or, with HeadingFallback::kNone,
-/// b1d is parallel to b3d (or zero), kDiverged when finite inputs overflow (|A|^2, |A'|^2 or
-/// |A''|^2 beyond the scalar's range, or a non-finite output); `out` is untouched on any error.
-/// b1d need not be a unit vector: only its direction is used (b1d, b1d', b1d'' are scaled
-/// together).
+/// geometric_control()'s body (its contract is geometric_control()'s).
 template <typename Scalar>
-Status geometric_control(const typename SE3<Scalar>::Element& g,
-                         const typename SE3<Scalar>::Tangent& xi,
-                         const TrajectoryPoint<Scalar>& ref, const GeometricGains<Scalar>& gains,
-                         const GeometricControllerParams<Scalar>& params,
-                         GeometricControlOutput<Scalar>& out) noexcept {
+Status control_body(const typename SE3<Scalar>::Element& g,
+                    const typename SE3<Scalar>::Tangent& xi, const TrajectoryPoint<Scalar>& ref,
+                    const GeometricGains<Scalar>& gains,
+                    const GeometricControllerParams<Scalar>& params,
+                    GeometricControlOutput<Scalar>& out) noexcept {
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
   using SO3s = SO3<Scalar>;
@@ -459,6 +461,30 @@ Status geometric_control(const typename SE3<Scalar>::Element& g,
   }
   out = o;
   return Status::kOk;
+}
+
+}  // namespace geometric_detail
+
+/// The geometric controller at pose g (R = R_WB, p NED [m]) and body twist xi = (W, v)
+/// [rad/s, m/s] (angular first, body FRD axes) tracking `ref`. Writes `out` and returns kOk;
+/// the Status of gains.validate() or params.validate() (kNotFinite, kInvalidArgument for bad
+/// gains or params), kNotFinite for non-finite inputs, kNotOnManifold when R is off SO(3) by more
+/// than Tolerance<Scalar>::kOnGroup (as a step's entry check), kNearSingular when the commanded
+/// force A vanishes (|A| <= sqrt(eps) m g: no thrust direction) or, with HeadingFallback::kNone,
+/// b1d is parallel to b3d (or zero), kDiverged when finite inputs overflow (|A|^2, |A'|^2 or
+/// |A''|^2 beyond the scalar's range, or a non-finite output); `out` is untouched on any error.
+/// b1d need not be a unit vector: only its direction is used (b1d, b1d', b1d'' are scaled
+/// together).
+/// At float and double the body is compiled flattened (core/flatten.hpp).
+template <typename Scalar>
+Status geometric_control(const typename SE3<Scalar>::Element& g,
+                         const typename SE3<Scalar>::Tangent& xi,
+                         const TrajectoryPoint<Scalar>& ref, const GeometricGains<Scalar>& gains,
+                         const GeometricControllerParams<Scalar>& params,
+                         GeometricControlOutput<Scalar>& out) noexcept {
+  return flatten_for<Scalar>([&]() noexcept {
+    return geometric_detail::control_body<Scalar>(g, xi, ref, gains, params, out);
+  });
 }
 
 /// The same at a System state whose vector part starts with the twist (a StateSpace<SE3, N>

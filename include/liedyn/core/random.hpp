@@ -39,8 +39,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 namespace liedyn {
 
@@ -142,6 +144,16 @@ struct OddReciprocals {
 };
 template <typename Real>
 inline constexpr OddReciprocals<Real, log_terms<Real>()> kLogSeries{};
+/// c[n-1] + z2 (c[n-2] + ... ) by Horner's rule, innermost first: sum = c[n-1], then
+/// sum = c[n-2-k] + z2 sum for k = 0, 1, ..., n-2 (a fold, so no loop is left to unroll).
+template <typename Real, int... K>
+Real horner(const Real& z2, std::integer_sequence<int, K...>) noexcept {
+  constexpr int n = log_terms<Real>();
+  const Real* const c = kLogSeries<Real>.c;
+  Real sum = c[n - 1];
+  ((sum = c[n - 2 - K] + z2 * sum), ...);
+  return sum;
+}
 }  // namespace random_detail
 
 /// ln(x) for finite x > 0 from +, -, *, / only (no libm call): the same bits on every IEEE 754
@@ -153,25 +165,53 @@ inline constexpr OddReciprocals<Real, log_terms<Real>()> kLogSeries{};
 template <typename Real>
 Real deterministic_log(Real x) noexcept {
   static_assert(std::is_floating_point_v<Real>, "deterministic_log: float or double");
-  // Exponent by exact scaling: multiplications by 2 or 1/2 are exact (no subnormals reach here:
-  // the callers pass s in (0, 1) built from 24 or 53 random bits, s >= 2^-106).
+  // x = m 2^e with m in [sqrt(1/2), sqrt(2)): the representation is unique (the interval spans
+  // one factor of 2), so reading e from the exponent field and scaling by a power of two (exact)
+  // gives the same m and e as halving or doubling x until it lies there, without the loop and
+  // its data-dependent branches. Subnormal x (not reached by the callers, which pass s >= 2^-106)
+  // and non-IEEE formats take that loop.
   int e = 0;
   const Real kSqrtHalf = Real(0.70710678118654752440);
   const Real kSqrt2 = Real(1.41421356237309504880);
-  while (x >= kSqrt2) {
-    x *= Real(0.5);
-    ++e;
+  bool scaled = false;
+  if constexpr (std::numeric_limits<Real>::is_iec559) {
+    using Bits = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
+    static_assert(sizeof(Bits) == sizeof(Real), "deterministic_log: float or double layout");
+    constexpr int kMantissaBits = std::numeric_limits<Real>::digits - 1;
+    constexpr int kBias = std::numeric_limits<Real>::max_exponent - 1;
+    constexpr Bits kMantissaMask = (Bits{1} << kMantissaBits) - 1;
+    Bits bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int biased = static_cast<int>(bits >> kMantissaBits);  // x > 0: sign bit 0
+    if (biased >= 1 && biased <= 2 * kBias) {
+      // m0 = x 2^-(biased - bias) in [1, 2), then m = m0 / 2 where m0 >= sqrt(2).
+      const Bits m_bits = (bits & kMantissaMask) | (static_cast<Bits>(kBias) << kMantissaBits);
+      std::memcpy(&x, &m_bits, sizeof x);
+      e = biased - kBias;
+      if (x >= kSqrt2) {
+        x *= Real(0.5);
+        ++e;
+      }
+      scaled = true;
+    }
   }
-  while (x < kSqrtHalf) {
-    x *= Real(2);
-    --e;
+  if (!scaled) {
+    while (x >= kSqrt2) {
+      x *= Real(0.5);
+      ++e;
+    }
+    while (x < kSqrtHalf) {
+      x *= Real(2);
+      --e;
+    }
   }
   const Real z = (x - Real(1)) / (x + Real(1));
   const Real z2 = z * z;
   constexpr int n = random_detail::log_terms<Real>();
-  const Real* const c = random_detail::kLogSeries<Real>.c;
-  Real sum = c[n - 1];  // 1 / (2k + 1), the same roundings as dividing here
-  for (int k = n - 2; k >= 0; --k) sum = c[k] + z2 * sum;
+  // Horner's rule in z^2, c[n-1] first (1 / (2k + 1): the same roundings as dividing here),
+  // unrolled at compile time: the same operations in the same order as the loop
+  // for (k = n - 2; k >= 0; --k) sum = c[k] + z2 sum.
+  const Real sum = random_detail::horner(z2, std::make_integer_sequence<int, n - 1>{});
   // ln 2 = kLn2Hi + kLn2Lo with kLn2Hi = 22713 / 2^15 (15 significant bits), so e * kLn2Hi is
   // exact in float for |e| < 2^9 and in double for |e| < 2^38 (here |e| <= 106).
   const Real kLn2Hi = Real(0.693145751953125);

@@ -16,7 +16,9 @@
 /// apply_right_jacobian_inverse, Coefficients shared by both, is_finite, embedded_axpy,
 /// embedded_velocity_to), StateSpace uses it.
 /// So a new group steps with every method by implementing the group alone, and is fast where
-/// it implements the fused members (SO3 and SE3 do).
+/// it implements the fused members (SO3 and SE3 do). At float and double the group operations
+/// below run flattened (core/flatten.hpp): the group's kernel and its coefficient series are
+/// compiled as one body in the step.
 #pragma once
 
 #include <type_traits>
@@ -25,6 +27,7 @@
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/flatten.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/group_concept.hpp"
 
@@ -160,7 +163,7 @@ struct StateSpace {
   /// The coefficients of u shared by retract_in_place and dexp_inverse_apply at one u.
   static Coefficients coefficients(const GroupTangent& u) noexcept {
     if constexpr (state_space_detail::HasCoefficients<Group>::value) {
-      return Group::coefficients(u);
+      return flatten_for<Scalar>([&]() noexcept { return Group::coefficients(u); });
     } else {
       static_cast<void>(u);
       return Coefficients{};
@@ -169,7 +172,7 @@ struct StateSpace {
   /// g <- g exp(u) (Group::right_multiply_exp where the group has it, else compose and exp).
   static void retract_in_place(Element& g, const GroupTangent& u) noexcept {
     if constexpr (state_space_detail::HasRightMultiplyExp<Group>::value) {
-      Group::right_multiply_exp(g, u);
+      flatten_for<Scalar>([&]() noexcept { Group::right_multiply_exp(g, u); });
     } else {
       g = Group::compose(g, Group::exp(u));
     }
@@ -177,7 +180,7 @@ struct StateSpace {
   /// g <- g exp(u) with coefficients(u) already evaluated.
   static void retract_in_place(Element& g, const GroupTangent& u, const Coefficients& c) noexcept {
     if constexpr (state_space_detail::HasCoefficients<Group>::value) {
-      Group::right_multiply_exp(g, u, c);
+      flatten_for<Scalar>([&]() noexcept { Group::right_multiply_exp(g, u, c); });
     } else {
       static_cast<void>(c);
       retract_in_place(g, u);
@@ -187,7 +190,8 @@ struct StateSpace {
   /// group has it, else the matrix times K).
   static GroupTangent dexp_inverse_apply(const GroupTangent& u, const GroupTangent& K) noexcept {
     if constexpr (state_space_detail::HasApplyJrInverse<Group>::value) {
-      return Group::apply_right_jacobian_inverse(u, K);
+      return flatten_for<Scalar>(
+          [&]() noexcept { return Group::apply_right_jacobian_inverse(u, K); });
     } else {
       return Group::right_jacobian_inverse(u) * K;
     }
@@ -196,7 +200,8 @@ struct StateSpace {
   static GroupTangent dexp_inverse_apply(const GroupTangent& u, const GroupTangent& K,
                                          const Coefficients& c) noexcept {
     if constexpr (state_space_detail::HasCoefficients<Group>::value) {
-      return Group::apply_right_jacobian_inverse(u, K, c);
+      return flatten_for<Scalar>(
+          [&]() noexcept { return Group::apply_right_jacobian_inverse(u, K, c); });
     } else {
       static_cast<void>(c);
       return dexp_inverse_apply(u, K);

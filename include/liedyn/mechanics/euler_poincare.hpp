@@ -23,6 +23,7 @@
 /// them with Eigen's allocation forbidden).
 #pragma once
 
+#include "liedyn/core/flatten.hpp"
 #include "liedyn/lie/state_space.hpp"
 #include "liedyn/mechanics/concepts.hpp"
 #include "liedyn/mechanics/forces.hpp"
@@ -106,11 +107,14 @@ class EulerPoincare {
   Tangent acceleration(const State& s, const Input& u, const Scalar& t) const noexcept {
     return acceleration(s.g, Layout::twist(s), u, t);
   }
-  /// The System derivative (xi, xi'): the body velocity of g, then the twist's rate.
+  /// The System derivative (xi, xi'): the body velocity of g, then the twist's rate. At float
+  /// and double the body is compiled flattened (core/flatten.hpp).
   typename Space::Tangent derivative(const State& s, const Input& u,
                                      const Scalar& t) const noexcept {
-    const Tangent xi = Layout::twist(s);
-    return Layout::derivative(xi, acceleration(s.g, xi, u, t));
+    return flatten_for<Scalar>([&]() noexcept -> typename Space::Tangent {
+      const Tangent xi = Layout::twist(s);
+      return Layout::derivative(xi, acceleration(s.g, xi, u, t));
+    });
   }
 
   // Energies and momenta of a twist xi at g: also for a model that composes this class with

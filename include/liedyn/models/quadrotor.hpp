@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/flatten.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/se3.hpp"
@@ -224,15 +225,18 @@ class Quadrotor {
   // ---- the System ----
   /// (xi, xi', W'): group part the body twist, then the twist rate, then the motor rates, at
   /// state y, input u and time t [s]. Infallible; non-finite inputs give a non-finite result.
+  /// At float and double the body is compiled flattened (core/flatten.hpp).
   typename Space::Tangent derivative(const State& y, const Input& u, const Scalar& t) const noexcept {
-    const Tangent xi = twist(y);
-    const RotorLoadInput<Scalar, N> loads = load_input(y, u);
-    const Tangent xi_dot = mechanics_.acceleration(y.g, xi, loads, t);
-    if constexpr (kMotorStates > 0) {
-      return Layout::derivative(xi, xi_dot, loads.speed_rate);
-    } else {
-      return Layout::derivative(xi, xi_dot);
-    }
+    return flatten_for<Scalar>([&]() noexcept -> typename Space::Tangent {
+      const Tangent xi = twist(y);
+      const RotorLoadInput<Scalar, N> loads = load_input(y, u);
+      const Tangent xi_dot = mechanics_.acceleration(y.g, xi, loads, t);
+      if constexpr (kMotorStates > 0) {
+        return Layout::derivative(xi, xi_dot, loads.speed_rate);
+      } else {
+        return Layout::derivative(xi, xi_dot);
+      }
+    });
   }
   /// kNotFinite for a non-finite command, else kOk (commands outside the limits are clamped,
   /// not errors).
@@ -292,17 +296,17 @@ class Quadrotor {
   /// The rotor state the loads see: thrusts, speeds and spin accelerations.
   RotorLoadInput<Scalar, N> load_input(const State& y, const Input& u) const noexcept {
     RotorLoadInput<Scalar, N> in;
-    const Input c = applied_command(u);
     if constexpr (A == Actuation::kRotorSpeed) {
       using std::abs;
       in.speed = rotor_speeds(y);
-      in.speed_rate = params_.actuator.template rates<N>(in.speed, c);
+      // MotorParams::rates clamps each command with MotorParams::clamp, as applied_command() does.
+      in.speed_rate = params_.actuator.template rates<N>(in.speed, u);
       for (int i = 0; i < N; ++i) {
         in.thrust(i) = params_.rotors[static_cast<std::size_t>(i)].k_f * in.speed(i) * abs(in.speed(i));
       }
     } else {
       static_cast<void>(y);
-      in.thrust = c;
+      in.thrust = applied_command(u);
     }
     return in;
   }
@@ -417,8 +421,9 @@ class Quadrotor {
   WindT& wind() noexcept { return mechanics_.forces().wind(); }
 
  private:
-  // The one clamp of the command (used by load_input() and saturate()): MotorParams::clamp
-  // (speeds) or ThrustLimits::clamp (thrusts), per rotor. NaN passes through.
+  // The one clamp of the command (used by saturate() and, for thrusts, load_input(); for
+  // speeds load_input() lets MotorParams::rates apply the same MotorParams::clamp): per rotor.
+  // NaN passes through.
   Input applied_command(const Input& u) const noexcept {
     Input c;
     for (int i = 0; i < N; ++i) c(i) = params_.actuator.clamp(u(i));

@@ -43,6 +43,10 @@ struct RotorDragParams {
 
 /// The summed rotor-drag wrench (torque about O, force), body axes, for rotor speeds `speeds`
 /// [rad/s], body rate omega [rad/s] and air-relative velocity v_air [m/s] (both body axes).
+/// Written per component (the operations and their order are those of v_air + omega.cross(s_i),
+/// s_i.cross(H_i) and the sums from zero, so the bits are those of the vector form): built
+/// through 3-vectors, GCC's -O2 vectoriser stored each component and read pairs back as one
+/// 16-byte load, a store-forwarding stall on every rotor (docs/benchmarks.md#flattened-hot-paths).
 template <typename Scalar, int N>
 Eigen::Matrix<Scalar, 6, 1> rotor_drag_wrench(const RotorArray<Scalar, N>& rotors,
                                               const RotorDragParams<Scalar>& drag,
@@ -50,16 +54,27 @@ Eigen::Matrix<Scalar, 6, 1> rotor_drag_wrench(const RotorArray<Scalar, N>& rotor
                                               const Eigen::Matrix<Scalar, 3, 1>& omega,
                                               const Eigen::Matrix<Scalar, 3, 1>& v_air) noexcept {
   using std::abs;
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  Eigen::Matrix<Scalar, 6, 1> out = Eigen::Matrix<Scalar, 6, 1>::Zero();
+  Scalar m0(0), m1(0), m2(0), f0(0), f1(0), f2(0);
   for (int i = 0; i < N; ++i) {
-    const Rotor<Scalar>& r = rotors[static_cast<std::size_t>(i)];
-    const Vector3 v_hub = v_air + omega.cross(r.position);
+    const Eigen::Matrix<Scalar, 3, 1>& s = rotors[static_cast<std::size_t>(i)].position;
+    const Scalar s0 = s(0), s1 = s(1), s2 = s(2);
+    // v_hub = v_air + omega x s
+    const Scalar v0 = v_air(0) + (omega(1) * s2 - omega(2) * s1);
+    const Scalar v1 = v_air(1) + (omega(2) * s0 - omega(0) * s2);
+    const Scalar v2 = v_air(2) + (omega(0) * s1 - omega(1) * s0);
     const Scalar w = abs(speeds(i));
-    const Vector3 H(-w * drag.k_d * v_hub(0), -w * drag.k_d * v_hub(1), -w * drag.k_z * v_hub(2));
-    out.template head<3>() += r.position.cross(H);
-    out.template tail<3>() += H;
+    const Scalar h0 = -w * drag.k_d * v0;
+    const Scalar h1 = -w * drag.k_d * v1;
+    const Scalar h2 = -w * drag.k_z * v2;
+    m0 += s1 * h2 - s2 * h1;  // s x H
+    m1 += s2 * h0 - s0 * h2;
+    m2 += s0 * h1 - s1 * h0;
+    f0 += h0;
+    f1 += h1;
+    f2 += h2;
   }
+  Eigen::Matrix<Scalar, 6, 1> out;
+  out << m0, m1, m2, f0, f1, f2;
   return out;
 }
 

@@ -21,6 +21,7 @@
 #include "liedyn/core/random.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/models/atmosphere.hpp"
+#include "liedyn/sensors/quantiser.hpp"
 #include "liedyn/sensors/sample_clock.hpp"
 
 namespace liedyn {
@@ -107,7 +108,6 @@ class Barometer {
   /// \return kNotFinite for a non-finite position, kInvalidArgument for an altitude outside the
   ///         ISA layers (-5 km ... 47 km); out and the barometer untouched unless kOk.
   Status measure(const Vector3& p_n, BarometerReading<Scalar>& out) noexcept {
-    using std::round;
     using std::sqrt;
     if (!is_finite(p_n)) return Status::kNotFinite;
     AtmosphereSample<Scalar> air;
@@ -116,7 +116,7 @@ class Barometer {
     const Scalar dt = clock_.period();
     Scalar p = air.pressure + offset_ + drift_ + params_.noise_std * rng_.normal();
     drift_ += params_.drift_random_walk * sqrt(dt) * rng_.normal();
-    if (params_.resolution > Scalar(0)) p = round(p / params_.resolution) * params_.resolution;
+    if (params_.resolution > Scalar(0)) p = round_half_away(p / params_.resolution) * params_.resolution;
     out.t = clock_.next_time();
     out.pressure = p;
     out.temperature = air.temperature;

@@ -34,8 +34,10 @@
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
+#include "liedyn/core/flatten.hpp"
 #include "liedyn/core/random.hpp"
 #include "liedyn/core/status.hpp"
+#include "liedyn/sensors/quantiser.hpp"
 #include "liedyn/sensors/sample_clock.hpp"
 
 namespace liedyn {
@@ -136,9 +138,12 @@ class InertialTriad {
     b0_ = p.bias;
     for (int i = 0; i < 3; ++i) b0_(i) += p.turn_on_bias_sigma * rng.normal();
     walk_.setZero();
+    quantiser_ = Quantiser<Scalar>(p.range, p.resolution);
   }
   /// One sample of the true value x [u] at sample period dt [s] (draws 6 normals).
-  Vector3 sample(const Vector3& x, const Scalar& dt, RandomStream<Scalar>& rng) noexcept {
+  /// (Flattened: core/flatten.hpp; the triad is float or double.)
+  LIEDYN_FLATTEN Vector3 sample(const Vector3& x, const Scalar& dt,
+                                RandomStream<Scalar>& rng) noexcept {
     using std::sqrt;
     const Scalar sdt = sqrt(dt);
     Vector3 y = T_ * x + b0_ + walk_;
@@ -148,22 +153,7 @@ class InertialTriad {
     return y;
   }
   /// The output stage alone: clip to the range, round to the resolution (see the file comment).
-  Scalar quantise(const Scalar& x) const noexcept {
-    using std::floor;
-    using std::round;
-    const Scalar& r = p_.range;
-    if (p_.resolution > Scalar(0)) {
-      const Scalar lsb = p_.resolution;
-      const Scalar q_max = floor(r / lsb);  // +inf for an infinite range
-      Scalar q = round(x / lsb);
-      if (q > q_max) q = q_max;
-      if (q < -q_max) q = -q_max;
-      return q * lsb;
-    }
-    if (x > r) return r;
-    if (x < -r) return -r;
-    return x;
-  }
+  Scalar quantise(const Scalar& x) const noexcept { return quantiser_(x); }
   /// The total bias b_on + b_k of the next sample [u] (the truth an estimator should find).
   Vector3 bias() const noexcept { return b0_ + walk_; }
   /// The drawn scale-and-misalignment matrix T.
@@ -176,6 +166,7 @@ class InertialTriad {
   Matrix3 T_ = Matrix3::Identity();
   Vector3 b0_ = Vector3::Zero();
   Vector3 walk_ = Vector3::Zero();
+  Quantiser<Scalar> quantiser_{};
 };
 
 /// A MEMS IMU sampled at its own rate (see the file comment for the model).

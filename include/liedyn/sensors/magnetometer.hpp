@@ -23,6 +23,7 @@
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/random.hpp"
 #include "liedyn/core/status.hpp"
+#include "liedyn/sensors/quantiser.hpp"
 #include "liedyn/sensors/sample_clock.hpp"
 
 namespace liedyn {
@@ -109,6 +110,7 @@ class Magnetometer {
     out.clock_ = clock;
     out.rng_ = RandomStream<Scalar>(seed, stream);
     out.m_n_ = earth_field_ned(p.declination, p.inclination, p.intensity);
+    out.quantiser_ = Quantiser<Scalar>(p.range, p.resolution);
     return Status::kOk;
   }
 
@@ -119,23 +121,9 @@ class Magnetometer {
   /// Samples the field at the true attitude R_WB (body FRD to NED) and moves to the next
   /// sample time. \return kNotFinite for a non-finite R_WB (out and the sensor untouched).
   Status measure(const Matrix3& R_WB, MagnetometerReading<Scalar>& out) noexcept {
-    using std::floor;
-    using std::round;
     if (!is_finite(R_WB)) return Status::kNotFinite;
     Vector3 y = params_.soft_iron * (R_WB.transpose() * m_n_) + params_.hard_iron;
-    for (int i = 0; i < 3; ++i) {
-      Scalar v = y(i) + params_.noise_std * rng_.normal();
-      const Scalar r = params_.range;
-      if (params_.resolution > Scalar(0)) {
-        const Scalar q_max = floor(r / params_.resolution);
-        Scalar q = round(v / params_.resolution);
-        q = q > q_max ? q_max : (q < -q_max ? -q_max : q);
-        v = q * params_.resolution;
-      } else {
-        v = v > r ? r : (v < -r ? -r : v);
-      }
-      y(i) = v;
-    }
+    for (int i = 0; i < 3; ++i) y(i) = quantiser_(y(i) + params_.noise_std * rng_.normal());
     out.t = clock_.next_time();
     out.field = y;
     clock_.advance();
@@ -152,6 +140,7 @@ class Magnetometer {
   SampleClock<Scalar> clock_{};
   RandomStream<Scalar> rng_{};
   Vector3 m_n_ = Vector3::UnitX();
+  Quantiser<Scalar> quantiser_{};  // from params_.range and params_.resolution
 };
 
 }  // namespace liedyn
