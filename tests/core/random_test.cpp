@@ -1,6 +1,7 @@
 // tests/core/random_test.cpp: core/random.hpp. Known answers of SplitMix64 and xoshiro256++,
 // stream independence, the polar normal deviates' moments, deterministic_log against std::log
-// and against its exponent reduction by halving, and bit-exact normal sequences (checksums from an independent Python re-implementation).
+// and against its exponent reduction by halving, and bit-exact normal sequences (checksums from
+// an independent Python re-implementation).
 #include "liedyn/core/random.hpp"
 
 #include <cmath>
@@ -135,8 +136,8 @@ TYPED_TEST(RandomMomentsTest, DeterministicLogMatchesStdLog) {
 
 // The reduction x = m 2^e, m in [sqrt(1/2), sqrt(2)), read from the exponent bits, against the
 // loop that halves or doubles x until it lies there, then the same series: the same bits, over
-// 10^6 arguments from 2^-120 to 2^60 (below 2^-126 a float is subnormal: it takes the loop, as
-// do the subnormals listed after it).
+// 10^6 normal arguments from 2^-120 to 2^60, and at the subnormals and binade edges listed after
+// them (subnormals take the loop in deterministic_log too).
 template <typename Real>
 Real log_by_halving(Real x) {
   int e = 0;
@@ -155,7 +156,9 @@ Real log_by_halving(Real x) {
   Real sum = c[n - 1];
   for (int k = n - 2; k >= 0; --k) sum = c[k] + z2 * sum;
   const Real fe = Real(e);
-  return (fe * Real(0.693145751953125) + Real(2) * z * sum) + fe * Real(1.42860682030941723212e-06);
+  const Real kLn2Hi = Real(0.693145751953125);
+  const Real kLn2Lo = Real(1.42860682030941723212e-06);
+  return (fe * kLn2Hi + Real(2) * z * sum) + fe * kLn2Lo;
 }
 
 TYPED_TEST(RandomMomentsTest, DeterministicLogReductionIsTheHalvingLoops) {
@@ -170,10 +173,14 @@ TYPED_TEST(RandomMomentsTest, DeterministicLogReductionIsTheHalvingLoops) {
     differ += std::memcmp(&a, &b, sizeof a) != 0 ? 1 : 0;
   }
   EXPECT_EQ(differ, 0);
+  const Real sqrt2 = Real(1.41421356237309504880);
   const Real tiny[] = {std::numeric_limits<Real>::denorm_min(),
                        std::numeric_limits<Real>::min() / Real(3),
-                       std::numeric_limits<Real>::min(), Real(1), std::nextafter(Real(1), Real(0)),
-                       Real(1.41421356237309504880), std::nextafter(Real(1.41421356237309504880), Real(0))};
+                       std::numeric_limits<Real>::min(),
+                       Real(1),
+                       std::nextafter(Real(1), Real(0)),
+                       sqrt2,
+                       std::nextafter(sqrt2, Real(0))};
   for (const Real x : tiny) {
     const Real a = deterministic_log(x);
     const Real b = log_by_halving(x);

@@ -84,7 +84,8 @@ TYPED_TEST(RotorDragTypedTest, NoDragNoWrenchAndTheForceOpposesTheHubVelocity) {
   drag.k_z = S(2e-5);
   // omega = 0: every hub moves at v_air, F = -4 W diag(k_d, k_d, k_z) v_air, and the symmetric
   // hubs cancel the in-plane moments of the in-plane forces.
-  const Eigen::Matrix<S, 6, 1> out = rotor_drag_wrench<S, 4>(rotors, drag, speeds, V::Zero(), v_air);
+  const Eigen::Matrix<S, 6, 1> out =
+      rotor_drag_wrench<S, 4>(rotors, drag, speeds, V::Zero(), v_air);
   const S tol = S(64) * std::numeric_limits<S>::epsilon();
   EXPECT_NEAR(out(3), -S(4) * S(500) * drag.k_d * v_air(0), tol);
   EXPECT_NEAR(out(4), -S(4) * S(500) * drag.k_d * v_air(1), tol);

@@ -27,7 +27,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -36,6 +35,7 @@
 #include "liedyn/control/trajectory.hpp"
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/flatten.hpp"
+#include "liedyn/core/float_bits.hpp"
 #include "liedyn/core/status.hpp"
 #include "liedyn/core/tolerance.hpp"
 #include "liedyn/lie/se3.hpp"
@@ -218,23 +218,15 @@ Scalar power_of_two_scale(const Scalar& x) noexcept {
   using Real = RealOf<Scalar>;
   const Real v = static_cast<Real>(real_value(x));
   if (!(v > Real(0)) || !std::isfinite(v)) return Scalar(1);
-  if constexpr ((std::is_same_v<Real, double> || std::is_same_v<Real, float>) &&
-                std::numeric_limits<Real>::is_iec559) {
+  if constexpr (FloatBits<Real>::kAvailable) {
     // The exponent field read directly (frexp and ldexp are library calls): a normal v > 0 with
     // biased exponent E is f 2^k with f in [1/2, 1) and k = E - bias + 1, so 2^-k has the biased
     // exponent 2 bias - 1 - E, a normal number for 1 <= E <= 2 bias - 2. Subnormal v and the
     // two largest binades (2^-k subnormal) take the frexp / ldexp path below.
-    using Bits = std::conditional_t<std::is_same_v<Real, double>, std::uint64_t, std::uint32_t>;
-    constexpr int kMantissaBits = std::numeric_limits<Real>::digits - 1;
-    constexpr int kBias = std::numeric_limits<Real>::max_exponent - 1;
-    Bits bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    const int biased = static_cast<int>(bits >> kMantissaBits);  // the sign bit is 0: v > 0
+    constexpr int kBias = FloatBits<Real>::kBias;
+    const int biased = FloatBits<Real>::biased_exponent(v);
     if (biased >= 1 && biased <= 2 * kBias - 2) {
-      const Bits scale_bits = static_cast<Bits>(2 * kBias - 1 - biased) << kMantissaBits;
-      Real scale = Real(0);
-      std::memcpy(&scale, &scale_bits, sizeof scale);
-      return Scalar(scale);
+      return Scalar(FloatBits<Real>::with_biased_exponent(Real(1), 2 * kBias - 1 - biased));
     }
   }
   int k = 0;

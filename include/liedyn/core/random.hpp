@@ -39,10 +39,11 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <utility>
+
+#include "liedyn/core/float_bits.hpp"
 
 namespace liedyn {
 
@@ -174,19 +175,12 @@ Real deterministic_log(Real x) noexcept {
   const Real kSqrtHalf = Real(0.70710678118654752440);
   const Real kSqrt2 = Real(1.41421356237309504880);
   bool scaled = false;
-  if constexpr (std::numeric_limits<Real>::is_iec559) {
-    using Bits = std::conditional_t<sizeof(Real) == 8, std::uint64_t, std::uint32_t>;
-    static_assert(sizeof(Bits) == sizeof(Real), "deterministic_log: float or double layout");
-    constexpr int kMantissaBits = std::numeric_limits<Real>::digits - 1;
-    constexpr int kBias = std::numeric_limits<Real>::max_exponent - 1;
-    constexpr Bits kMantissaMask = (Bits{1} << kMantissaBits) - 1;
-    Bits bits = 0;
-    std::memcpy(&bits, &x, sizeof bits);
-    const int biased = static_cast<int>(bits >> kMantissaBits);  // x > 0: sign bit 0
+  if constexpr (FloatBits<Real>::kAvailable) {
+    constexpr int kBias = FloatBits<Real>::kBias;
+    const int biased = FloatBits<Real>::biased_exponent(x);
     if (biased >= 1 && biased <= 2 * kBias) {
       // m0 = x 2^-(biased - bias) in [1, 2), then m = m0 / 2 where m0 >= sqrt(2).
-      const Bits m_bits = (bits & kMantissaMask) | (static_cast<Bits>(kBias) << kMantissaBits);
-      std::memcpy(&x, &m_bits, sizeof x);
+      x = FloatBits<Real>::with_biased_exponent(x, kBias);
       e = biased - kBias;
       if (x >= kSqrt2) {
         x *= Real(0.5);

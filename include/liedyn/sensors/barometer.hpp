@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <type_traits>
 
@@ -97,6 +98,7 @@ class Barometer {
     out.rng_ = RandomStream<Scalar>(seed, stream);
     out.offset_ = p.bias + p.turn_on_bias_sigma * out.rng_.normal();
     out.drift_ = Scalar(0);
+    out.quantiser_ = Quantiser<Scalar>(std::numeric_limits<Scalar>::infinity(), p.resolution);
     return Status::kOk;
   }
 
@@ -114,11 +116,10 @@ class Barometer {
     const Status s = atmosphere_.at_geometric(params_.origin_altitude - p_n.z(), air);
     if (!ok(s)) return s;
     const Scalar dt = clock_.period();
-    Scalar p = air.pressure + offset_ + drift_ + params_.noise_std * rng_.normal();
+    const Scalar p = air.pressure + offset_ + drift_ + params_.noise_std * rng_.normal();
     drift_ += params_.drift_random_walk * sqrt(dt) * rng_.normal();
-    if (params_.resolution > Scalar(0)) p = round_half_away(p / params_.resolution) * params_.resolution;
     out.t = clock_.next_time();
-    out.pressure = p;
+    out.pressure = quantiser_(p);  // rounded to the resolution, no range
     out.temperature = air.temperature;
     clock_.advance();
     return Status::kOk;
@@ -154,6 +155,7 @@ class Barometer {
   Atmosphere<Scalar> atmosphere_{};
   Scalar offset_ = Scalar(0);
   Scalar drift_ = Scalar(0);
+  Quantiser<Scalar> quantiser_{};  // params_.resolution, no range
 };
 
 }  // namespace liedyn

@@ -141,16 +141,17 @@ class InertialTriad {
     quantiser_ = Quantiser<Scalar>(p.range, p.resolution);
   }
   /// One sample of the true value x [u] at sample period dt [s] (draws 6 normals).
-  /// (Flattened: core/flatten.hpp; the triad is float or double.)
-  LIEDYN_FLATTEN Vector3 sample(const Vector3& x, const Scalar& dt,
-                                RandomStream<Scalar>& rng) noexcept {
-    using std::sqrt;
-    const Scalar sdt = sqrt(dt);
-    Vector3 y = T_ * x + b0_ + walk_;
-    for (int i = 0; i < 3; ++i) y(i) += p_.noise_density / sdt * rng.normal();
-    for (int i = 0; i < 3; ++i) walk_(i) += p_.bias_random_walk * sdt * rng.normal();
-    for (int i = 0; i < 3; ++i) y(i) = quantise(y(i));
-    return y;
+  /// Flattened at float and double (core/flatten.hpp).
+  Vector3 sample(const Vector3& x, const Scalar& dt, RandomStream<Scalar>& rng) noexcept {
+    return flatten_for<Scalar>([&]() noexcept -> Vector3 {
+      using std::sqrt;
+      const Scalar sdt = sqrt(dt);
+      Vector3 y = T_ * x + b0_ + walk_;
+      for (int i = 0; i < 3; ++i) y(i) += p_.noise_density / sdt * rng.normal();
+      for (int i = 0; i < 3; ++i) walk_(i) += p_.bias_random_walk * sdt * rng.normal();
+      for (int i = 0; i < 3; ++i) y(i) = quantise(y(i));
+      return y;
+    });
   }
   /// The output stage alone: clip to the range, round to the resolution (see the file comment).
   Scalar quantise(const Scalar& x) const noexcept { return quantiser_(x); }
