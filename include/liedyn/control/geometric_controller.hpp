@@ -324,7 +324,8 @@ Status control_body(const typename SE3<Scalar>::Element& g,
   const Vector3 W = SE3<Scalar>::angular(xi);
   const Vector3 e3 = Vector3::UnitZ();
   const Vector3 Re3 = R.col(2);
-  const Vector3 RWe3 = R * W.cross(e3);  // R hat(W) e3
+  // R hat(W) e3 = R (W_1, -W_0, 0): two columns of R.
+  const Vector3 RWe3 = R.col(0) * W(1) - R.col(1) * W(0);
 
   // Translational errors and the commanded force A, with two derivatives (see the header). The
   // errors A acts on are the bounded ones (GeometricGains::max_position_error); the bound of
@@ -370,16 +371,22 @@ Status control_body(const typename SE3<Scalar>::Element& g,
   Vector3 h = Vector3::Zero();  // heading direction and its derivatives, |h| in [1/2, sqrt(3))
   Vector3 h1 = Vector3::Zero();
   Vector3 h2 = Vector3::Zero();
-  Scalar heading_sine(0);
+  // sin(b3, h) compared with a bound s >= 0 through its square, |b3 x h|^2 against s^2 |h|^2 (no
+  // square root or quotient; |h| in [1/2, sqrt(3)), so neither side overflows or underflows).
+  Vector3 C = Vector3::Zero();  // b3 x h
+  Scalar h_squared(0);
   if (b1_max > Scalar(0)) {
     const Scalar scale = geometric_detail::power_of_two_scale<Scalar>(b1_max);
     h = ref.b1 * scale;
     h1 = ref.b1_dot * scale;
     h2 = ref.b1_ddot * scale;
-    heading_sine = b3.cross(h).norm() / h.norm();
+    C = b3.cross(h);
+    h_squared = h.squaredNorm();
   }
+  const Scalar C_squared = C.squaredNorm();
   if (gains.heading_fallback == HeadingFallback::kHoldHeading) {
-    if (!(heading_sine >= gains.heading_fallback_sine)) {
+    const Scalar sine = gains.heading_fallback_sine;
+    if (!(b1_max > Scalar(0)) || !(C_squared >= sine * sine * h_squared)) {
       // The current yaw: the horizontal part of R e1 (HeadingFallback::kHoldHeading).
       const Vector3 Re1 = R.col(0);
       h = Vector3(Re1(0), Re1(1), Scalar(0));
@@ -396,11 +403,12 @@ Status control_body(const typename SE3<Scalar>::Element& g,
       }
       h1.setZero();
       h2.setZero();
+      C = b3.cross(h);
     }
-  } else if (!(heading_sine > Scalar(Tolerance<Scalar>::kSqrtEps))) {
+  } else if (!(C_squared > Scalar(Tolerance<Scalar>::kSqrtEps) *
+                               Scalar(Tolerance<Scalar>::kSqrtEps) * h_squared)) {
     return Status::kNearSingular;
   }
-  const Vector3 C = b3.cross(h);
   const Vector3 C_1 = b3_1.cross(h) + b3.cross(h1);
   const Vector3 C_2 = b3_2.cross(h) + Scalar(2) * b3_1.cross(h1) + b3.cross(h2);
   Vector3 b2, b2_1, b2_2;
@@ -408,19 +416,19 @@ Status control_body(const typename SE3<Scalar>::Element& g,
   const Vector3 b1 = b2.cross(b3);
   const Vector3 b1_1 = b2_1.cross(b3) + b2.cross(b3_1);
   const Vector3 b1_2 = b2_2.cross(b3) + Scalar(2) * b2_1.cross(b3_1) + b2.cross(b3_2);
-  Matrix3 R_d, R_d1, R_d2;
+  Matrix3 R_d;
   R_d.col(0) = b1;
   R_d.col(1) = b2;
   R_d.col(2) = b3;
-  R_d1.col(0) = b1_1;
-  R_d1.col(1) = b2_1;
-  R_d1.col(2) = b3_1;
-  R_d2.col(0) = b1_2;
-  R_d2.col(1) = b2_2;
-  R_d2.col(2) = b3_2;
-  Vector3 W_d = SO3s::vee(R_d.transpose() * R_d1);
-  const Matrix3 W_d_hat = SO3s::hat(W_d);
-  Vector3 W_d_dot = SO3s::vee(R_d.transpose() * R_d2 - W_d_hat * W_d_hat);
+  // W_d = (R_d^T R_d')^v and W_d' = (R_d^T R_d'' - hat(W_d)^2)^v from the six entries of each
+  // product vee reads ((R_d^T X)_ij = b_i . X_j); hat(W_d)^2 = W_d W_d^T - |W_d|^2 I is
+  // symmetric, so its vee is zero.
+  const auto skew_part = [&](const Vector3& x1, const Vector3& x2, const Vector3& x3) {
+    return Vector3(Scalar(0.5) * (b3.dot(x2) - b2.dot(x3)), Scalar(0.5) * (b1.dot(x3) - b3.dot(x1)),
+                   Scalar(0.5) * (b2.dot(x1) - b1.dot(x2)));
+  };
+  Vector3 W_d = skew_part(b1_1, b2_1, b3_1);
+  Vector3 W_d_dot = skew_part(b1_2, b2_2, b3_2);
   if (gains.feed_forward != FeedForward::kExact) W_d_dot.setZero();
   if (gains.feed_forward == FeedForward::kNone) W_d.setZero();
 
@@ -447,8 +455,9 @@ Status control_body(const typename SE3<Scalar>::Element& g,
   // Finite but extreme inputs can overflow on the way (found by the fuzzer): never a non-finite
   // command, nor an R_d off the group, with kOk.
   if (!is_finite_scalar(o.thrust) || !is_finite_scalar(o.Psi) ||
-      !all_finite(o.moment, o.e_x, o.e_v, o.e_R, o.e_Omega, o.R_d, o.Omega_d, o.Omega_d_dot) ||
-      !SO3s::is_valid(o.R_d, Tolerance<Scalar>::kOnGroup)) {
+      !all_finite(o.moment, o.e_R, o.e_Omega, o.Omega_d, o.Omega_d_dot) ||
+      !SO3s::is_valid(o.R_d, Tolerance<Scalar>::kOnGroup)) {  // e_x, e_v checked above; a
+                                                              // valid R_d is finite
     return Status::kDiverged;
   }
   out = o;
