@@ -7,7 +7,8 @@
 //   * Jr^-1 near its pole at 2 pi: finite at 2 pi - 1e-4 in float and within 1e3 eps of the exact
 //     value (computed in long double at the same float argument), for SO3 and SE3's rotation
 //     block; D is taken through (1 + cos t)/sin t where cos t >= 0, so 1 - cos t no longer cancels
-//     there (before, float Jr^-1 was NaN at 2 pi - 1e-4).
+//     there (before, float Jr^-1 was NaN at 2 pi - 1e-4);
+//   * the fused g <- g exp(xi) of the large-angle path equals compose(g, exp(xi)) to rounding.
 #include <cmath>
 #include <limits>
 
@@ -69,6 +70,33 @@ TYPED_TEST(LargeAngleTest, LargeAnglePathAgreesWithTheClosedFormsAtItsSwitch) {
             S(4) * std::sqrt(Tolerance<S>::kEps));
   EXPECT_TRUE(SO3<S>::is_valid(SO3<S>::exp(w_below), Tolerance<S>::kOnGroup));
   EXPECT_TRUE(SO3<S>::is_valid(SO3<S>::exp(w_at), Tolerance<S>::kOnGroup));
+}
+
+// The fused g <- g exp(xi) of the large-angle path (SO3 and SE3 right_multiply_exp: the axis is
+// normalised and the small angles' kernels reused) is compose(g, exp(xi)) to rounding, from the
+// switch up to |w| near the largest finite scalar.
+TYPED_TEST(LargeAngleTest, FusedRightExpIsComposeExp) {
+  using S = TypeParam;
+  using V3 = Eigen::Matrix<S, 3, 1>;
+  const S max = std::numeric_limits<S>::max();
+  const typename SE3<S>::Element g{SO3<S>::exp(V3(S(0.3), S(0.1), S(-0.2))), V3(S(1), S(2), S(3))};
+  for (const S scale : {S(1) / Tolerance<S>::kEps, S(3e15), std::sqrt(max), max / S(4)}) {
+    SCOPED_TRACE(scale);
+    const V3 w = scale * axis<S>();
+    Eigen::Matrix<S, 3, 3> R = g.R;
+    SO3<S>::right_multiply_exp(R, w);
+    EXPECT_LE((R - SO3<S>::compose(g.R, SO3<S>::exp(w))).cwiseAbs().maxCoeff(),
+              S(16) * Tolerance<S>::kEps);
+    typename SE3<S>::Tangent xi;
+    xi << w, V3(S(0.5), S(-2), S(1.5));
+    typename SE3<S>::Element fused = g;
+    SE3<S>::right_multiply_exp(fused, xi);
+    const typename SE3<S>::Element plain = SE3<S>::compose(g, SE3<S>::exp(xi));
+    EXPECT_LE((fused.R - plain.R).cwiseAbs().maxCoeff(), S(16) * Tolerance<S>::kEps);
+    EXPECT_LE((fused.p - plain.p).cwiseAbs().maxCoeff(), S(16) * Tolerance<S>::kEps * S(8));
+    // not vacuous: the step moved the pose
+    EXPECT_GT((fused.R - g.R).cwiseAbs().maxCoeff(), S(1e-3));
+  }
 }
 
 // Jr^-1(w) = I + W/2 + D W^2 at |w| = 2 pi - delta, against D in long double at the same argument.

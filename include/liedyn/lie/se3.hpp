@@ -228,7 +228,7 @@ struct SE3 {
   static void right_multiply_exp(Element& g, const Tangent& xi) noexcept {
     const Scalar t2 = xi.template head<3>().squaredNorm();
     if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
-      g = compose(g, exp(xi));
+      right_multiply_exp_large(g, xi);
       return;
     }
     right_multiply_exp(g, xi, Coefficients(t2));
@@ -241,6 +241,18 @@ struct SE3 {
     const Scalar B = f.B();
     g.p += g.R * (v + B * wxv + f.C() * w.cross(wxv));
     Rotation::right_multiply_exp(g.R, w, f.A(), B);
+  }
+  /// g <- g exp(xi) at |w| >= 1/eps (the large-angle path, lie/so3.hpp SO3::LargeAngle): with the
+  /// unit axis n, exp(w) = I + s N + (1 - c) N^2 and Jl(w) v = v + ((1 - c)/t) n x v +
+  /// ((t - s)/t) n x (n x v), through the same fused kernels as the small angles (nothing
+  /// overflows; compose(g, exp(xi)) to rounding).
+  static void right_multiply_exp_large(Element& g, const Tangent& xi) noexcept {
+    const typename Rotation::LargeAngle a(xi.template head<3>());
+    const Vector3 v = linear_by_pairs(xi);
+    const Vector3 nxv = a.n.cross(v);
+    const Scalar one_minus_c = Scalar(1) - a.c;
+    g.p += g.R * (v + (one_minus_c / a.t) * nxv + ((a.t - a.s) / a.t) * a.n.cross(nxv));
+    Rotation::right_multiply_exp(g.R, a.n, a.s, one_minus_c);
   }
   /// Jr(xi)^-1 k (= right_jacobian_inverse(xi) * k to rounding), without the 6x6 matrix:
   /// Jr(xi)^-1 = [[Ji, 0], [-Ji Q Ji, Ji]] with Ji = Jr(w)^-1 and Q = Q(-w, -v), so the linear

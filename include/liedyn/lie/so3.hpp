@@ -177,7 +177,9 @@ struct SO3 {
   static void right_multiply_exp(Element& R, const Tangent& w) noexcept {
     const Scalar t2 = w.squaredNorm();
     if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
-      R = R * exp_large(w);
+      // exp(w) = I + s N + (1 - c) N^2 on the unit axis n (exp_large), by the fused kernel.
+      const LargeAngle a(w);
+      right_multiply_exp(R, a.n, a.s, Scalar(1) - a.c);
       return;
     }
     right_multiply_exp(R, w, Coefficients(t2));

@@ -23,6 +23,8 @@
 /// (mechanics/centroidal_inertia.hpp: origin at the centre of mass, blockwise, no 6x6 product).
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "liedyn/core/finite.hpp"
@@ -33,6 +35,28 @@
 #include "liedyn/lie/so3.hpp"
 
 namespace liedyn {
+
+namespace inertia_detail {
+/// scale = max |M_ij| and asymmetry = max |M_ij - M_ji| of a square matrix M (finite), entry by
+/// entry: plain loops instantiate one function per matrix type, where the Eigen expressions of
+/// the same check instantiated a chain of expression and evaluator types for each, which cost
+/// compile time in every unit that builds an inertia (docs/benchmarks.md#build-cost).
+template <typename Matrix>
+void magnitude_and_asymmetry(const Matrix& M, typename Matrix::Scalar& scale,
+                             typename Matrix::Scalar& asymmetry) noexcept {
+  using std::abs;
+  using Scalar = typename Matrix::Scalar;
+  scale = Scalar(0);
+  asymmetry = Scalar(0);
+  for (Eigen::Index j = 0; j < M.cols(); ++j) {
+    for (Eigen::Index i = 0; i < M.rows(); ++i) {
+      const Scalar a = abs(M(i, j)), d = abs(M(i, j) - M(j, i));
+      if (a > scale) scale = a;
+      if (d > asymmetry) asymmetry = d;
+    }
+  }
+}
+}  // namespace inertia_detail
 
 /// The constant inertia I: a symmetric positive definite dim x dim matrix on Group (SO3: J
 /// [kg m^2]; SE3: blocks [[kg m^2, kg m], [kg m, kg]] in the angular-first order), with I^-1
@@ -61,12 +85,14 @@ class Inertia {
   /// measured far dearer to compile than this check (docs/benchmarks.md#build-cost).
   static Status make(const Matrix& I, Inertia& out) noexcept {
     if (!is_finite(I)) return Status::kNotFinite;
-    const Scalar scale = I.cwiseAbs().maxCoeff();
+    Scalar scale, asymmetry;
+    inertia_detail::magnitude_and_asymmetry(I, scale, asymmetry);
     if (!(scale > Scalar(0))) return Status::kNotPositiveDefinite;
-    if ((I - I.transpose()).cwiseAbs().maxCoeff() > Tolerance<Scalar>::kSymmetry * scale) {
-      return Status::kNotSymmetric;
+    if (asymmetry > Tolerance<Scalar>::kSymmetry * scale) return Status::kNotSymmetric;
+    Matrix sym;  // (I + I^T) / 2
+    for (int j = 0; j < Group::dim; ++j) {
+      for (int i = 0; i < Group::dim; ++i) sym(i, j) = Scalar(0.5) * (I(i, j) + I(j, i));
     }
-    const Matrix sym = Scalar(0.5) * (I + I.transpose());
     const SmallCholesky<Scalar, Group::dim> llt(sym);  // fails on a pivot <= 0: not SPD
     if (!llt.ok()) return Status::kNotPositiveDefinite;
     const Matrix inv = llt.inverse();  // symmetric by construction
@@ -94,9 +120,9 @@ class Inertia {
   /// as in make(). Written to `out` only on kOk.
   Status with_added(const Matrix& I_A, Inertia& out) const noexcept {
     if (!is_finite(I_A)) return Status::kNotFinite;
-    const Scalar scale = I_A.cwiseAbs().maxCoeff();
-    if ((I_A - I_A.transpose()).cwiseAbs().maxCoeff() >
-        Tolerance<Scalar>::kSymmetry * (scale > Scalar(0) ? scale : Scalar(1))) {
+    Scalar scale, asymmetry;
+    inertia_detail::magnitude_and_asymmetry(I_A, scale, asymmetry);
+    if (asymmetry > Tolerance<Scalar>::kSymmetry * (scale > Scalar(0) ? scale : Scalar(1))) {
       return Status::kNotSymmetric;
     }
     return make(I_ + I_A, out);
@@ -141,7 +167,14 @@ Status check_mass_properties(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>&
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 3> parallel_axis(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc,
                                           const Eigen::Matrix<Scalar, 3, 1>& r) noexcept {
-  return Jc + m * (r.squaredNorm() * Eigen::Matrix<Scalar, 3, 3>::Identity() - r * r.transpose());
+  const Scalar rr = r.squaredNorm();
+  Eigen::Matrix<Scalar, 3, 3> J;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      J(i, j) = Jc(i, j) + m * ((i == j ? rr : Scalar(0)) - r(i) * r(j));
+    }
+  }
+  return J;
 }
 
 /// SE3 rigid body about O: [[J_O, m hat(r)], [-m hat(r), m I3]] (docs/theory.md, I_RB).
@@ -156,19 +189,24 @@ Status rigid_body_inertia(const Scalar& m, const Eigen::Matrix<Scalar, 3, 3>& Jc
                           const Eigen::Matrix<Scalar, 3, 1>& r, Inertia<SE3<Scalar>>& out) noexcept {
   const Status s = inertia_detail::check_mass_properties(m, Jc, r);
   if (!ok(s)) return s;
-  if ((Jc - Jc.transpose()).cwiseAbs().maxCoeff() >
-      Tolerance<Scalar>::kSymmetry * Jc.cwiseAbs().maxCoeff()) {
-    return Status::kNotSymmetric;
-  }
+  Scalar scale, asymmetry;
+  inertia_detail::magnitude_and_asymmetry(Jc, scale, asymmetry);
+  if (asymmetry > Tolerance<Scalar>::kSymmetry * scale) return Status::kNotSymmetric;
   {  // Jc itself must be SPD (the 6x6 matrix is SPD iff Jc is, given m > 0).
     if (!SmallCholesky<Scalar, 3>(Jc).ok()) return Status::kNotPositiveDefinite;
   }
-  const Eigen::Matrix<Scalar, 3, 3> mr = m * SO3<Scalar>::hat(r);
+  const Eigen::Matrix<Scalar, 3, 3> J_O = parallel_axis(m, Jc, r);
+  const Eigen::Matrix<Scalar, 3, 3> hr = SO3<Scalar>::hat(r);
   typename SE3<Scalar>::Matrix I;
-  I.template topLeftCorner<3, 3>() = parallel_axis(m, Jc, r);
-  I.template topRightCorner<3, 3>() = mr;
-  I.template bottomLeftCorner<3, 3>() = -mr;
-  I.template bottomRightCorner<3, 3>() = m * Eigen::Matrix<Scalar, 3, 3>::Identity();
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const Scalar mr = m * hr(i, j);
+      I(i, j) = J_O(i, j);
+      I(i, j + 3) = mr;
+      I(i + 3, j) = -mr;
+      I(i + 3, j + 3) = i == j ? m : Scalar(0);
+    }
+  }
   return Inertia<SE3<Scalar>>::make(I, out);
 }
 
