@@ -8,7 +8,10 @@
 //     value (computed in long double at the same float argument), for SO3 and SE3's rotation
 //     block; D is taken through (1 + cos t)/sin t where cos t >= 0, so 1 - cos t no longer cancels
 //     there (before, float Jr^-1 was NaN at 2 pi - 1e-4);
-//   * the fused g <- g exp(xi) of the large-angle path equals compose(g, exp(xi)) to rounding.
+//   * the fused g <- g exp(xi) and Jr(w)^-1 k of the large-angle path equal compose(g, exp(xi))
+//     and the matrix product to rounding (SE3's Jr^-1 k only in its rotational block: at such
+//     angles its linear block is a difference of terms of order t^2 |v|, rounding noise either
+//     way, so only its finiteness is compared).
 #include <cmath>
 #include <limits>
 
@@ -96,6 +99,18 @@ TYPED_TEST(LargeAngleTest, FusedRightExpIsComposeExp) {
     EXPECT_LE((fused.p - plain.p).cwiseAbs().maxCoeff(), S(16) * Tolerance<S>::kEps * S(8));
     // not vacuous: the step moved the pose
     EXPECT_GT((fused.R - g.R).cwiseAbs().maxCoeff(), S(1e-3));
+    // Jr(w)^-1 k without the matrix (the axis form of the same terms), where the matrix is finite
+    const V3 k(S(0.1), S(0.2), S(-0.3));
+    const V3 jk = SO3<S>::right_jacobian_inverse(w) * k;
+    if (jk.allFinite()) {
+      EXPECT_LE((SO3<S>::apply_right_jacobian_inverse(w, k) - jk).cwiseAbs().maxCoeff(),
+                S(256) * Tolerance<S>::kEps * (S(1) + jk.cwiseAbs().maxCoeff()));
+    }
+    typename SE3<S>::Tangent k6;
+    k6 << k, V3(S(0.4), S(0.5), S(0.6));
+    const typename SE3<S>::Tangent fused_k = SE3<S>::apply_right_jacobian_inverse(xi, k6);
+    EXPECT_EQ(fused_k.template head<3>(), SO3<S>::apply_right_jacobian_inverse(w, k));
+    EXPECT_EQ(fused_k.allFinite(), (SE3<S>::right_jacobian_inverse(xi) * k6).allFinite());
   }
 }
 

@@ -259,34 +259,36 @@ struct SE3 {
   /// part is Ji (k_v - Q (Ji k_w)), Q applied by cross products.
   static Tangent apply_right_jacobian_inverse(const Tangent& xi, const Tangent& k) noexcept {
     const Scalar t2 = xi.template head<3>().squaredNorm();
-    if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) return right_jacobian_inverse(xi) * k;
+    if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
+      // On the unit axis n, each coefficient times the power of t of its terms (q_block below):
+      // the SO3 block's (t/2, 1 - (t/2) cot(t/2)) and Q's c1 = C t, c2 = C t^2, Q2 t^2, Q3 t^3.
+      const typename Rotation::LargeAngle a(xi.template head<3>());
+      const Scalar tt = a.t * a.t;
+      const Scalar half_t = Scalar(0.5) * a.t;
+      const Scalar d = Scalar(1) - half_t * lie_detail::cot_half(a.s, a.c);
+      const Vector3 top = Rotation::apply_jacobian_inverse_terms(a.n, k.template head<3>(), half_t, d);
+      const QTerms q(a.n, linear_by_pairs(xi), top);
+      const Scalar c1 = (a.t - a.s) / tt, c2 = (a.t - a.s) / a.t;
+      const Scalar q2 = Scalar(0.5) - (Scalar(1) - a.c) / tt;
+      const Scalar q3 = (Scalar(2) * a.t - Scalar(3) * a.s + a.t * a.c) / (Scalar(2) * tt);
+      const Vector3 Qt = Scalar(-0.5) * q.Vt + c1 * (q.WVt + q.VWt) - c2 * q.WVWt +
+                         q2 * (Scalar(3) * q.WVWt - q.WWVt - q.VWWt) + q3 * (q.WVWWt + q.WWVWt);
+      return jacobian_inverse_result(k, top, Qt, a.n, half_t, d);
+    }
     return apply_right_jacobian_inverse(xi, k, Coefficients(t2));
   }
   /// Jr(xi)^-1 k with the coefficients of xi already evaluated.
   static Tangent apply_right_jacobian_inverse(const Tangent& xi, const Tangent& k,
                                               const Coefficients& f) noexcept {
     const Vector3 w = xi.template head<3>();
-    const Vector3 v = linear_by_pairs(xi);
     const Vector3 top = Rotation::apply_right_jacobian_inverse(w, k.template head<3>(), f);
     // Q(-w, -v) t = -V t/2 + C (WV + VW - WVW) t + Q2 (3 WVW - W^2 V - V W^2) t
     //               + Q3 (WVW^2 + W^2 VW) t,   W y = w x y, V y = v x y, t = top.
-    const Vector3 Vt = v.cross(top);
-    const Vector3 WVt = w.cross(Vt);
-    const Vector3 WWVt = w.cross(WVt);
-    const Vector3 Wt = w.cross(top);
-    const Vector3 VWt = v.cross(Wt);
-    const Vector3 WVWt = w.cross(VWt);
-    const Vector3 WWVWt = w.cross(WVWt);
-    const Vector3 VWWt = v.cross(w.cross(Wt));
-    const Vector3 WVWWt = w.cross(VWWt);
-    const Vector3 Qt = Scalar(-0.5) * Vt + f.C() * (WVt + VWt - WVWt) +
-                       f.Q2() * (Scalar(3) * WVWt - WWVt - VWWt) + f.Q3() * (WVWWt + WWVWt);
-    Tangent out;
-    out.template head<3>() = top;
-    // k_v - Q t by coefficient: k is a sum of 6-vectors too (linear_by_pairs).
-    const Vector3 kv_minus_Qt(k(3) - Qt(0), k(4) - Qt(1), k(5) - Qt(2));
-    out.template tail<3>() = Rotation::apply_right_jacobian_inverse(w, kv_minus_Qt, f);
-    return out;
+    const QTerms q(w, linear_by_pairs(xi), top);
+    const Vector3 Qt = Scalar(-0.5) * q.Vt + f.C() * (q.WVt + q.VWt - q.WVWt) +
+                       f.Q2() * (Scalar(3) * q.WVWt - q.WWVt - q.VWWt) +
+                       f.Q3() * (q.WVWWt + q.WWVWt);
+    return jacobian_inverse_result(k, top, Qt, w, Scalar(0.5), f.D());
   }
 
   /// a exp(t log(a^-1 b)): t = 0 gives a, t = 1 gives b (a screw motion; the rotation takes
@@ -343,6 +345,33 @@ struct SE3 {
   }
 
  private:
+  // The cross products of Q(-w, -v) t in apply_right_jacobian_inverse (W y = u x y, V y = v x y:
+  // u is w, or the unit axis n on the large-angle path).
+  struct QTerms {
+    Vector3 Vt, WVt, WWVt, VWt, WVWt, WWVWt, VWWt, WVWWt;
+    QTerms(const Vector3& u, const Vector3& v, const Vector3& t) noexcept {
+      Vt = v.cross(t);
+      WVt = u.cross(Vt);
+      WWVt = u.cross(WVt);
+      const Vector3 Wt = u.cross(t);
+      VWt = v.cross(Wt);
+      WVWt = u.cross(VWt);
+      WWVWt = u.cross(WVWt);
+      VWWt = v.cross(u.cross(Wt));
+      WVWWt = u.cross(VWWt);
+    }
+  };
+  // (top, Ji (k_v - Q t)) with Ji y = y + h u x y + d u x (u x y) (SO3's terms).
+  static Tangent jacobian_inverse_result(const Tangent& k, const Vector3& top, const Vector3& Qt,
+                                         const Vector3& u, const Scalar& h,
+                                         const Scalar& d) noexcept {
+    Tangent out;
+    out.template head<3>() = top;
+    // k_v - Q t by coefficient: k is a sum of 6-vectors too (linear_by_pairs).
+    const Vector3 kv_minus_Qt(k(3) - Qt(0), k(4) - Qt(1), k(5) - Qt(2));
+    out.template tail<3>() = Rotation::apply_jacobian_inverse_terms(u, kv_minus_Qt, h, d);
+    return out;
+  }
   // The linear part of a twist read as xi(3) and the pair (xi(4), xi(5)): an integrator's
   // stage twist is a sum of 6-vectors, stored by pairs (0, 1), (2, 3), (4, 5), and a 16-byte
   // load of (3, 4) spans two of those stores, which store-to-load forwarding cannot serve

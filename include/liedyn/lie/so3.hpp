@@ -204,14 +204,26 @@ struct SO3 {
   /// Jr(w)^-1 k = k + (1/2) w x k + D w x (w x k) (= right_jacobian_inverse(w) * k to rounding).
   static Tangent apply_right_jacobian_inverse(const Tangent& w, const Tangent& k) noexcept {
     const Scalar t2 = w.squaredNorm();
-    if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) return right_jacobian_inverse(w) * k;
+    if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
+      // On the unit axis n: Jr^-1 = I + (t/2) N + (1 - (t/2) cot(t/2)) N^2 (jacobian_inverse).
+      const LargeAngle a(w);
+      const Scalar half_t = Scalar(0.5) * a.t;
+      return apply_jacobian_inverse_terms(a.n, k, half_t,
+                                          Scalar(1) - half_t * lie_detail::cot_half(a.s, a.c));
+    }
     return apply_right_jacobian_inverse(w, k, Coefficients(t2));
   }
   /// Jr(w)^-1 k with the coefficients of w already evaluated.
   static Tangent apply_right_jacobian_inverse(const Tangent& w, const Tangent& k,
                                               const Coefficients& f) noexcept {
-    const Tangent wxk = w.cross(k);
-    return k + Scalar(0.5) * wxk + f.D() * w.cross(wxk);
+    return apply_jacobian_inverse_terms(w, k, Scalar(0.5), f.D());
+  }
+  /// k + h u x k + d u x (u x k): Jr(w)^-1 k with (u, h, d) = (w, 1/2, D) below the large-angle
+  /// path and (n, t/2, 1 - (t/2) cot(t/2)) on it (n the unit axis: nothing overflows).
+  static Tangent apply_jacobian_inverse_terms(const Tangent& u, const Tangent& k, const Scalar& h,
+                                              const Scalar& d) noexcept {
+    const Tangent uxk = u.cross(k);
+    return k + h * uxk + d * u.cross(uxk);
   }
 
   /// a exp(t log(a^-1 b)): t = 0 gives a, t = 1 gives b, along the shorter geodesic (the
