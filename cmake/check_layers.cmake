@@ -4,7 +4,8 @@ cmake_minimum_required(VERSION 3.16)
 # a header of a layer includes liedyn headers of the layers its row allows, and nothing else;
 # integrate/ reaches the group only through lie/state_space.hpp, so none of its headers includes
 # lie/so3.hpp or lie/se3.hpp or names SO3< or SE3< outside a comment (a new group must step with
-# every method by implementing the group alone). Fails (FATAL_ERROR) with one line per violation.
+# every method by implementing the group alone); and a header that calls Eigen's cross() includes
+# <Eigen/Geometry> itself. Fails (FATAL_ERROR) with one line per violation.
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers: pass -DROOT=<source dir>")
 endif()
@@ -35,6 +36,13 @@ foreach(layer IN LISTS layer_dirs)
     math(EXPR checked "${checked} + 1")
     file(RELATIVE_PATH rel ${ROOT} ${header})
     file(STRINGS ${header} lines)
+    # Eigen declares cross() in Eigen/Core and defines it in Eigen/Geometry: a header that calls
+    # it without including Eigen/Geometry itself compiles alone but fails to link.
+    file(READ ${header} text)
+    string(REGEX REPLACE "//[^\n]*" "" code_text "${text}")
+    if(code_text MATCHES "\\.cross\\(" AND NOT text MATCHES "#include <Eigen/Geometry>")
+      list(APPEND violations "${rel}: calls cross() but does not include <Eigen/Geometry>")
+    endif()
     foreach(line IN LISTS lines)
       if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"liedyn/([a-z_]+)/([a-z_0-9]+\\.hpp)\"")
         set(dep_layer ${CMAKE_MATCH_1})
@@ -57,7 +65,7 @@ if(checked EQUAL 0)
   message(FATAL_ERROR "check_layers: no header found under ${ROOT}/include/liedyn")
 endif()
 if(violations)
-  list(JOIN violations "\n  " text)
-  message(FATAL_ERROR "check_layers: layer rule broken:\n  ${text}")
+  list(JOIN violations "\n  " vtext)
+  message(FATAL_ERROR "check_layers: layer rule broken:\n  ${vtext}")
 endif()
 message(STATUS "check_layers: ${checked} headers follow the layer rule")

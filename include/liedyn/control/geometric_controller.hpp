@@ -31,6 +31,7 @@
 #include <type_traits>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/control/trajectory.hpp"
 #include "liedyn/core/finite.hpp"

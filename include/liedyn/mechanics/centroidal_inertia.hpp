@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/core/status.hpp"
 #include "liedyn/lie/se3.hpp"

@@ -19,6 +19,7 @@
 #include <type_traits>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/status.hpp"

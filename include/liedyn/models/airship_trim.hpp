@@ -36,6 +36,7 @@
 #include <cstdint>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/status.hpp"

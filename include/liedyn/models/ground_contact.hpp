@@ -42,6 +42,7 @@
 #include <utility>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/status.hpp"

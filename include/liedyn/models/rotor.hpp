@@ -30,6 +30,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/small_dense.hpp"

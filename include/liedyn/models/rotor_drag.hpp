@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "liedyn/core/finite.hpp"
 #include "liedyn/core/status.hpp"
