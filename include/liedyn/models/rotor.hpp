@@ -167,11 +167,26 @@ Status allocation_pseudo_inverse(const Eigen::Matrix<Scalar, 4, N>& B,
     row_norm(r) = B.row(r).norm();
     if (!(row_norm(r) > Scalar(0))) return Status::kNearSingular;
   }
-  const Eigen::Matrix<Scalar, 4, 1> inv_norm = row_norm.cwiseInverse();
-  const Eigen::Matrix<Scalar, 4, N> Bn = inv_norm.asDiagonal() * B;
+  Eigen::Matrix<Scalar, 4, 1> inv_norm;
+  for (int r = 0; r < 4; ++r) inv_norm(r) = Scalar(1) / row_norm(r);
+  Eigen::Matrix<Scalar, 4, N> Bn;  // B with unit rows
+  for (int c = 0; c < N; ++c) {
+    for (int r = 0; r < 4; ++r) Bn(r, c) = inv_norm(r) * B(r, c);
+  }
   // The Gram matrix has a unit diagonal, so the unpivoted Cholesky pivots d_j measure how far
-  // row j is from the span of the rows before it.
-  const SmallCholesky<Scalar, 4> llt(Bn * Bn.transpose());
+  // row j is from the span of the rows before it. Both products are plain loops, summed in the
+  // order of Eigen's vectorised fixed-size products on x86-64 (so P keeps its bits there) at a
+  // fraction of their compile time (docs/benchmarks.md#build-cost): the Gram matrix term by
+  // term, P's four-term sums in pairs.
+  Eigen::Matrix<Scalar, 4, 4> gram;
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      Scalar sum = Bn(i, 0) * Bn(j, 0);
+      for (int k = 1; k < N; ++k) sum += Bn(i, k) * Bn(j, k);
+      gram(i, j) = sum;
+    }
+  }
+  const SmallCholesky<Scalar, 4> llt(gram);
   if (!llt.ok()) return Status::kNearSingular;
   Scalar d_min = llt.pivot(0), d_max = llt.pivot(0);
   for (int j = 1; j < 4; ++j) {
@@ -182,7 +197,13 @@ Status allocation_pseudo_inverse(const Eigen::Matrix<Scalar, 4, N>& B,
     return Status::kNearSingular;
   }
   const Eigen::Matrix<Scalar, 4, 4> G_inv = llt.inverse();
-  P = Bn.transpose() * G_inv * inv_norm.asDiagonal();
+  for (int j = 0; j < 4; ++j) {  // P = Bn^T G^-1 diag(inv_norm)
+    for (int i = 0; i < N; ++i) {
+      const Scalar even = Bn(0, i) * G_inv(0, j) + Bn(2, i) * G_inv(2, j);
+      const Scalar odd = Bn(1, i) * G_inv(1, j) + Bn(3, i) * G_inv(3, j);
+      P(i, j) = (even + odd) * inv_norm(j);
+    }
+  }
   return Status::kOk;
 }
 
