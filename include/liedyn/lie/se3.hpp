@@ -242,18 +242,6 @@ struct SE3 {
     g.p += g.R * (v + B * wxv + f.C() * w.cross(wxv));
     Rotation::right_multiply_exp(g.R, w, f.A(), B);
   }
-  /// g <- g exp(xi) at |w| >= 1/eps (the large-angle path, lie/so3.hpp SO3::LargeAngle): with the
-  /// unit axis n, exp(w) = I + s N + (1 - c) N^2 and Jl(w) v = v + ((1 - c)/t) n x v +
-  /// ((t - s)/t) n x (n x v), through the same fused kernels as the small angles (nothing
-  /// overflows; compose(g, exp(xi)) to rounding).
-  static void right_multiply_exp_large(Element& g, const Tangent& xi) noexcept {
-    const typename Rotation::LargeAngle a(xi.template head<3>());
-    const Vector3 v = linear_by_pairs(xi);
-    const Vector3 nxv = a.n.cross(v);
-    const Scalar one_minus_c = Scalar(1) - a.c;
-    g.p += g.R * (v + (one_minus_c / a.t) * nxv + ((a.t - a.s) / a.t) * a.n.cross(nxv));
-    Rotation::right_multiply_exp(g.R, a.n, a.s, one_minus_c);
-  }
   /// Jr(xi)^-1 k (= right_jacobian_inverse(xi) * k to rounding), without the 6x6 matrix:
   /// Jr(xi)^-1 = [[Ji, 0], [-Ji Q Ji, Ji]] with Ji = Jr(w)^-1 and Q = Q(-w, -v), so the linear
   /// part is Ji (k_v - Q (Ji k_w)), Q applied by cross products.
@@ -266,7 +254,8 @@ struct SE3 {
       const Scalar tt = a.t * a.t;
       const Scalar half_t = Scalar(0.5) * a.t;
       const Scalar d = Scalar(1) - half_t * lie_detail::cot_half(a.s, a.c);
-      const Vector3 top = Rotation::apply_jacobian_inverse_terms(a.n, k.template head<3>(), half_t, d);
+      const Vector3 top =
+          Rotation::apply_jacobian_inverse_terms(a.n, k.template head<3>(), half_t, d);
       const QTerms q(a.n, linear_by_pairs(xi), top);
       const Scalar c1 = (a.t - a.s) / tt, c2 = (a.t - a.s) / a.t;
       const Scalar q2 = Scalar(0.5) - (Scalar(1) - a.c) / tt;
@@ -345,6 +334,18 @@ struct SE3 {
   }
 
  private:
+  // g <- g exp(xi) at |w| >= 1/eps (the large-angle path, lie/so3.hpp SO3::LargeAngle): with the
+  // unit axis n, exp(w) = I + s N + (1 - c) N^2 and Jl(w) v = v + ((1 - c)/t) n x v +
+  // ((t - s)/t) n x (n x v), through the same fused kernels as the small angles (nothing
+  // overflows; compose(g, exp(xi)) to rounding).
+  static void right_multiply_exp_large(Element& g, const Tangent& xi) noexcept {
+    const typename Rotation::LargeAngle a(xi.template head<3>());
+    const Vector3 v = linear_by_pairs(xi);
+    const Vector3 nxv = a.n.cross(v);
+    const Scalar one_minus_c = Scalar(1) - a.c;
+    g.p += g.R * (v + (one_minus_c / a.t) * nxv + ((a.t - a.s) / a.t) * a.n.cross(nxv));
+    Rotation::right_multiply_exp(g.R, a.n, a.s, one_minus_c);
+  }
   // The cross products of Q(-w, -v) t in apply_right_jacobian_inverse (W y = u x y, V y = v x y:
   // u is w, or the unit axis n on the large-angle path).
   struct QTerms {
