@@ -251,17 +251,15 @@ struct SE3 {
       // On the unit axis n, each coefficient times the power of t of its terms (q_block below):
       // the SO3 block's (t/2, 1 - (t/2) cot(t/2)) and Q's c1 = C t, c2 = C t^2, Q2 t^2, Q3 t^3.
       const typename Rotation::LargeAngle a(xi.template head<3>());
-      const Scalar tt = a.t * a.t;
       const Scalar half_t = Scalar(0.5) * a.t;
-      const Scalar d = Scalar(1) - half_t * lie_detail::cot_half(a.s, a.c);
+      const Scalar d = a.inverse_n2();
       const Vector3 top =
           Rotation::apply_jacobian_inverse_terms(a.n, k.template head<3>(), half_t, d);
       const QTerms q(a.n, linear_by_pairs(xi), top);
-      const Scalar c1 = (a.t - a.s) / tt, c2 = (a.t - a.s) / a.t;
-      const Scalar q2 = Scalar(0.5) - (Scalar(1) - a.c) / tt;
-      const Scalar q3 = (Scalar(2) * a.t - Scalar(3) * a.s + a.t * a.c) / (Scalar(2) * tt);
-      const Vector3 Qt = Scalar(-0.5) * q.Vt + c1 * (q.WVt + q.VWt) - c2 * q.WVWt +
-                         q2 * (Scalar(3) * q.WVWt - q.WWVt - q.VWWt) + q3 * (q.WVWWt + q.WWVWt);
+      const LargeQ f(a);
+      const Vector3 Qt = Scalar(-0.5) * q.Vt + f.c1 * (q.WVt + q.VWt) - f.c2 * q.WVWt +
+                         f.q2 * (Scalar(3) * q.WVWt - q.WWVt - q.VWWt) +
+                         f.q3 * (q.WVWWt + q.WWVWt);
       return jacobian_inverse_result(k, top, Qt, a.n, half_t, d);
     }
     return apply_right_jacobian_inverse(xi, k, Coefficients(t2));
@@ -342,10 +340,21 @@ struct SE3 {
     const typename Rotation::LargeAngle a(xi.template head<3>());
     const Vector3 v = linear_by_pairs(xi);
     const Vector3 nxv = a.n.cross(v);
-    const Scalar one_minus_c = Scalar(1) - a.c;
-    g.p += g.R * (v + (one_minus_c / a.t) * nxv + ((a.t - a.s) / a.t) * a.n.cross(nxv));
-    Rotation::right_multiply_exp(g.R, a.n, a.s, one_minus_c);
+    g.p += g.R * (v + a.jacobian_n() * nxv + a.jacobian_n2() * a.n.cross(nxv));
+    Rotation::right_multiply_exp(g.R, a.n, a.s, Scalar(1) - a.c);
   }
+  // Q's coefficients on the large-angle path (q_block): C t, C t^2, Q2 t^2 and Q3 t^3, in terms
+  // of the unit axis's angle t, sine s and cosine c.
+  struct LargeQ {
+    Scalar c1, c2, q2, q3;
+    explicit LargeQ(const typename Rotation::LargeAngle& a) noexcept {
+      const Scalar tt = a.t * a.t;
+      c1 = (a.t - a.s) / tt;
+      c2 = a.jacobian_n2();
+      q2 = Scalar(0.5) - (Scalar(1) - a.c) / tt;
+      q3 = (Scalar(2) * a.t - Scalar(3) * a.s + a.t * a.c) / (Scalar(2) * tt);
+    }
+  };
   // The cross products of Q(-w, -v) t in apply_right_jacobian_inverse (W y = u x y, V y = v x y:
   // u is w, or the unit axis n on the large-angle path).
   struct QTerms {
@@ -407,11 +416,9 @@ struct SE3 {
     const Scalar t2 = w.squaredNorm();
     if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
       const typename Rotation::LargeAngle a(w);
-      const Scalar tt = a.t * a.t;
+      const LargeQ f(a);
       J = kInverse ? Rotation::left_jacobian_inverse(w) : Rotation::left_jacobian(w);
-      Q = q_block(Rotation::hat(a.n), V, (a.t - a.s) / tt, (a.t - a.s) / a.t,
-                  Scalar(0.5) - (Scalar(1) - a.c) / tt,
-                  (Scalar(2) * a.t - Scalar(3) * a.s + a.t * a.c) / (Scalar(2) * tt));
+      Q = q_block(Rotation::hat(a.n), V, f.c1, f.c2, f.q2, f.q3);
       return;
     }
     const lie_detail::AngleFunctions<Scalar> f(t2);

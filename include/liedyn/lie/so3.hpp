@@ -207,9 +207,7 @@ struct SO3 {
     if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
       // On the unit axis n: Jr^-1 = I + (t/2) N + (1 - (t/2) cot(t/2)) N^2 (jacobian_inverse).
       const LargeAngle a(w);
-      const Scalar half_t = Scalar(0.5) * a.t;
-      return apply_jacobian_inverse_terms(a.n, k, half_t,
-                                          Scalar(1) - half_t * lie_detail::cot_half(a.s, a.c));
+      return apply_jacobian_inverse_terms(a.n, k, Scalar(0.5) * a.t, a.inverse_n2());
     }
     return apply_right_jacobian_inverse(w, k, Coefficients(t2));
   }
@@ -346,6 +344,14 @@ struct SO3 {
       s = sin(t);
       c = cos(t);
     }
+    /// (1 - c)/t: the coefficient of N in Jl (of -N in Jr), and in SE3's Jl(w) v.
+    Scalar jacobian_n() const noexcept { return (Scalar(1) - c) / t; }
+    /// (t - s)/t: the coefficient of N^2 in Jl and Jr.
+    Scalar jacobian_n2() const noexcept { return (t - s) / t; }
+    /// 1 - (t/2) cot(t/2): the coefficient of N^2 in Jl^-1 and Jr^-1.
+    Scalar inverse_n2() const noexcept {
+      return Scalar(1) - Scalar(0.5) * t * lie_detail::cot_half(s, c);
+    }
   };
 
  private:
@@ -359,8 +365,7 @@ struct SO3 {
     if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
       const LargeAngle a(w);
       const Matrix N = hat(a.n);
-      return Matrix::Identity() + (sign * (Scalar(1) - a.c) / a.t) * N +
-             ((a.t - a.s) / a.t) * (N * N);
+      return Matrix::Identity() + (sign * a.jacobian_n()) * N + a.jacobian_n2() * (N * N);
     }
     return jacobian_with(hat(w), sign, lie_detail::AngleFunctions<Scalar>(t2));
   }
@@ -374,8 +379,7 @@ struct SO3 {
     if (!(t2 < Scalar(lie_detail::kLargeAngle2<Real>))) {
       const LargeAngle a(w);
       const Matrix N = hat(a.n);
-      return Matrix::Identity() + (sign * Scalar(0.5) * a.t) * N +
-             (Scalar(1) - Scalar(0.5) * a.t * lie_detail::cot_half(a.s, a.c)) * (N * N);
+      return Matrix::Identity() + (sign * Scalar(0.5) * a.t) * N + a.inverse_n2() * (N * N);
     }
     return jacobian_inverse_with(hat(w), sign, lie_detail::AngleFunctions<Scalar>(t2));
   }

@@ -162,13 +162,12 @@ template <typename Scalar, int N>
 Status allocation_pseudo_inverse(const Eigen::Matrix<Scalar, 4, N>& B,
                                  Eigen::Matrix<Scalar, N, 4>& P) noexcept {
   if (!is_finite(B)) return Status::kNotFinite;
-  Eigen::Matrix<Scalar, 4, 1> row_norm;
+  Eigen::Matrix<Scalar, 4, 1> inv_norm;  // 1 / |row r of B|
   for (int r = 0; r < 4; ++r) {
-    row_norm(r) = B.row(r).norm();
-    if (!(row_norm(r) > Scalar(0))) return Status::kNearSingular;
+    const Scalar norm = B.row(r).norm();
+    if (!(norm > Scalar(0))) return Status::kNearSingular;
+    inv_norm(r) = Scalar(1) / norm;
   }
-  Eigen::Matrix<Scalar, 4, 1> inv_norm;
-  for (int r = 0; r < 4; ++r) inv_norm(r) = Scalar(1) / row_norm(r);
   Eigen::Matrix<Scalar, 4, N> Bn;  // B with unit rows
   for (int c = 0; c < N; ++c) {
     for (int r = 0; r < 4; ++r) Bn(r, c) = inv_norm(r) * B(r, c);
